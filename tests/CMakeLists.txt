@@ -11,12 +11,14 @@ endfunction()
 
 blastsph_test(sph_tests sph/kernel_test.cpp sph/neighbour_search_test.cpp sph/density_h_test.cpp
               sph/pair_loop_test.cpp)
-blastsph_test(physics_tests physics/conservation_test.cpp physics/switch_test.cpp)
+blastsph_test(physics_tests physics/conservation_test.cpp physics/switch_test.cpp
+              physics/multimass_test.cpp)
 blastsph_test(materials_tests materials/eos_test.cpp)
 blastsph_test(diagnostics_tests diagnostics/riemann_exact_test.cpp diagnostics/sedov_exact_test.cpp)
 blastsph_test(io_tests io/scene_validation_test.cpp io/cli_test.cpp)
 blastsph_test(integration_tests integration/sod_test.cpp integration/determinism_test.cpp integration/guard_test.cpp
-              integration/stability_test.cpp)
+              integration/stability_test.cpp integration/interface_test.cpp
+              integration/gauge_test.cpp)
 add_dependencies(integration_tests blastsph)
 
 foreach(t sph_tests physics_tests materials_tests diagnostics_tests io_tests integration_tests)

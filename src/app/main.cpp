@@ -2,6 +2,7 @@
 // 2 bad input (scene, options, output directory), 3 the run went unstable.
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,12 +35,17 @@ void print_run_report(const nlohmann::json& s, const std::filesystem::path& out)
              s["time_reached"].get<double>(), s["wall_s"].get<double>(), s["cpu_s"].get<double>(),
              s["particle_updates_per_s"].get<double>());
   if (s.contains("errors")) {
-    const auto& l1 = s["errors"]["L1"];
-    fmt::print("  L1 errors against the exact Riemann solution at t = {:.6g} s:\n", s["errors"]["time"].get<double>());
-    fmt::print("    density         {:.4e} kg/m^3\n", l1["density"].get<double>());
-    fmt::print("    velocity        {:.4e} m/s\n", l1["velocity"].get<double>());
-    fmt::print("    pressure        {:.4e} Pa\n", l1["pressure"].get<double>());
-    fmt::print("    internal energy {:.4e} J/kg\n", l1["internal_energy"].get<double>());
+    static const std::map<std::string, std::string> units{
+        {"density", "kg/m^3"}, {"velocity", "m/s"}, {"pressure", "Pa"}, {"internal_energy", "J/kg"}};
+    const auto& e = s["errors"];
+    fmt::print("  L1 errors against the {} reference at t = {:.6g} s:\n", e["reference"].get<std::string>(),
+               e["time"].get<double>());
+    for (const auto& [name, value] : e["L1"].items()) {
+      const auto u = units.find(name);
+      fmt::print("    {:<16}{:.4e} {}\n", name, value.get<double>(), u == units.end() ? "" : u->second);
+    }
+    for (const auto& [name, value] : e["metrics"].items())
+      if (value.is_number()) fmt::print("    {:<40}{:.4e}\n", name, value.get<double>());
   }
   const auto& c = s["conservation"];
   fmt::print("  conservation drift: mass {:.2e}, momentum {:.2e}, energy {:.2e}\n",

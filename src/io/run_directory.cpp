@@ -12,6 +12,7 @@
 #include <sys/resource.h>
 
 #include "io/atomic_file.hpp"
+#include "io/gauge_recorder.hpp"
 #include "io/progress_reporter.hpp"
 #include "io/run_recorder.hpp"
 #include "io/scene_writer.hpp"
@@ -27,7 +28,7 @@ namespace {
 
 // The files a run writes; --overwrite removes only these, never anything else in DIR.
 bool is_run_file(const std::string& name) {
-  static const std::regex pattern(R"((particles(_\d+)?\.(pvd|vtp)|summary\.json|scene\.resolved\.toml|failure\.vtp|reference\.csv)(\.tmp\.\d+)?)");
+  static const std::regex pattern(R"((particles(_\d+)?\.(pvd|vtp)|summary\.json|scene\.resolved\.toml|failure\.vtp|reference\.csv|gauges\.csv)(\.tmp\.\d+)?)");
   return std::regex_match(name, pattern);
 }
 
@@ -104,6 +105,8 @@ json run_d(const Scene& scene, const RunOptions& opt) {
   driver.add_observer(&recorder);
   driver.add_observer(&writer);
   driver.add_observer(&progress);
+  GaugeRecorder<D> gauges(scene.gauges, scene.kernel.type);
+  if (!gauges.empty()) driver.add_observer(&gauges);
 
   json summary;
   summary["blastsph_version"] = BLASTSPH_VERSION;
@@ -157,14 +160,19 @@ json run_d(const Scene& scene, const RunOptions& opt) {
       {"energy", conservation_entry(recorder.initial.energy(), t1.energy(), dr.energy)},
       {"note", "momentum drift is |P - P0| / sqrt(2 M E0); mirror walls exchange momentum with the fluid"}};
   if (!failure) {
-    if (auto e = evaluate_reference(scene.reference, P, info.time, scene.spacing)) {
+    if (auto e = evaluate_reference(scene.reference, P, info.time, scene.spacing, &scene)) {
       json window = scene.reference.kind == ReferenceSpec::Kind::Noh || scene.reference.kind == ReferenceSpec::Kind::Sedov
                         ? json{{"r_max", scene.reference.r_max}}
                         : json{scene.reference.window[0], scene.reference.window[1]};
       summary["errors"] = {{"reference", e->kind}, {"time", info.time}, {"window", window}, {"samples", e->samples},
-                           {"L1", e->l1}, {"metrics", e->metrics}, {"profile", "reference.csv"}};
-      write_file_atomic(opt.out / "reference.csv", e->profile_csv);
+                           {"L1", e->l1}, {"metrics", e->metrics}};
+      if (!e->profile_csv.empty()) summary["errors"]["profile"] = "reference.csv";
+      if (!e->profile_csv.empty()) write_file_atomic(opt.out / "reference.csv", e->profile_csv);
     }
+  }
+  if (!gauges.empty()) {  // also after a failure: the histories up to it are kept
+    write_file_atomic(opt.out / "gauges.csv", gauges.csv());
+    summary["gauges"] = gauges.summary();
   }
   if (failure) {
     const std::string message = describe_fault(*sim, *failure);

@@ -1,5 +1,7 @@
 #include "io/scene_parser.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -401,6 +403,33 @@ struct Parser {
     }
   }
 
+  // [[gauge]]: named points where the pressure is recorded every step (gauges.csv).
+  void gauges(TableReader& root) {
+    for (auto& t : root.tables("gauge")) {
+      GaugeSpec g;
+      g.name = t.required_string("name").value_or("");
+      const bool word = !g.name.empty() && std::all_of(g.name.begin(), g.name.end(), [](unsigned char c) {
+        return std::isalnum(c) || c == '_' || c == '-';
+      });
+      if (t.has("name") && !word) t.issue("name", "expected a non-empty name of letters, digits, '_' or '-' (it heads a CSV column)");
+      for (const auto& other : s.gauges)
+        if (!g.name.empty() && other.name == g.name) t.issue("name", fmt::format("a gauge named \"{}\" is already defined", g.name));
+      if (auto x = t.numbers("position", D)) {
+        g.position = *x;
+        for (int d = 0; d < D && s.domain.min.size() == static_cast<std::size_t>(D); ++d)
+          if (g.position[d] < s.domain.min[d] || g.position[d] > s.domain.max[d])
+            t.issue("position", fmt::format("the gauge lies outside the domain: along {} at {:g} m, the domain spans "
+                                            "[{:g}, {:g}] m",
+                                            axis_name[d], g.position[d], s.domain.min[d], s.domain.max[d]));
+      } else if (!t.has("position")) {
+        t.missing("position", fmt::format("an array of {} numbers (m)", D));
+      }
+      g.line = static_cast<int>(t.source().begin.line);
+      t.finish();
+      s.gauges.push_back(std::move(g));
+    }
+  }
+
   void region_box_checks(TableReader& box, const RegionSpec& r) {
     if (s.domain.min.size() != static_cast<std::size_t>(D)) return;
     for (int d = 0; d < D; ++d) {
@@ -442,10 +471,26 @@ struct Parser {
   void reference_table(TableReader& root) {
     auto t = root.table("reference");
     if (!t) return;
-    const auto type = t->string("type", {"none", "riemann", "wall_reflection", "noh", "sedov"}).value_or("none");
+    const auto type =
+        t->string("type", {"none", "riemann", "wall_reflection", "noh", "sedov", "advection"}).value_or("none");
+    if (type == "advection") advection(*t);
     if (type == "riemann" || type == "wall_reflection") riemann(*t, type == "wall_reflection");
     if (type == "noh" || type == "sedov") radial(*t, type == "noh");
     t->finish();
+  }
+
+  // Regions moving together through a periodic box at uniform pressure.
+  void advection(TableReader& t) {
+    auto& ref = s.reference;
+    ref.kind = ReferenceSpec::Kind::Advection;
+    for (int d = 0; d < D && !s.domain.faces.empty(); ++d)
+      if (s.domain.faces[d][0] != FaceKind::Periodic) t.issue("type", "advection needs a periodic domain on every axis");
+    if (s.regions.empty()) return;
+    ref.velocity = s.regions[0].velocity;
+    ref.pressure = s.regions[0].pressure;
+    for (const auto& r : s.regions)
+      if (r.velocity != ref.velocity || r.pressure != ref.pressure || r.spacing)
+        t.issue("type", "advection needs every region at the same velocity and pressure, on the shared lattice");
   }
 
   // Noh and Sedov: radial problems about a center, ideal gas.
@@ -582,6 +627,7 @@ Scene parse_table(toml::table& doc, const std::string& source, const std::vector
     p.materials(root);
     p.regions(root);
     p.deposits(root);
+    p.gauges(root);
     p.output_table(root);
     p.reference_table(root);
     root.finish();

@@ -101,12 +101,18 @@ std::string resolved_scene_toml(const Scene& s) {
       deps.push_back(toml::table{{"center", numbers(d.center)}, {"energy", d.energy}, {"radius", d.radius}});
     root.insert("energy_deposit", std::move(deps));
   }
+  if (!s.gauges.empty()) {
+    toml::array gauges;
+    for (const auto& g : s.gauges) gauges.push_back(toml::table{{"name", g.name}, {"position", numbers(g.position)}});
+    root.insert("gauge", std::move(gauges));
+  }
   toml::array fields;
   for (const auto& f : s.output.fields) fields.push_back(f);
   root.insert("output", toml::table{{"interval", s.output.interval}, {"fields", std::move(fields)}});
   const auto& r = s.reference;
   switch (r.kind) {
     case ReferenceSpec::Kind::None: root.insert("reference", toml::table{{"type", "none"}}); break;
+    case ReferenceSpec::Kind::Advection: root.insert("reference", toml::table{{"type", "advection"}}); break;
     case ReferenceSpec::Kind::Riemann:
     case ReferenceSpec::Kind::WallReflection: {
       toml::table t{{"type", r.kind == ReferenceSpec::Kind::Riemann ? "riemann" : "wall_reflection"},

@@ -8,15 +8,18 @@
 // makes the heavier particle give mass to the lighter (a diffusion of mass).
 //
 // The exchanged mass phi_ij = Q_ij m_ij must carry momentum and energy. Form "conservative"
-// (the default, docs/decisions.md) lets it carry the pair's mean velocity and mean specific
-// total energy:
-//   m_i dv_i/dt = sum_j phi_ij (v_j - v_i)/2
-//   m_i du_i/dt = sum_j phi_ij [ (u_j - u_i)/2 + |v_i - v_j|^2 / 4 ]
-// which conserves momentum and total energy exactly (with the mass change included) and does
-// not depend on the frame. Form "paper" is Eqs. (26)-(27) as printed,
+// (the default, docs/decisions.md) lets it carry what the donor has, the donor's velocity and
+// specific total energy (donor-cell upwinding): the donor keeps its v and u, the receiver
+// (phi_ij > 0 for i) mixes in what it gets,
+//   m_i dv_i/dt = sum_{j: phi_ij > 0} phi_ij (v_j - v_i)
+//   m_i du_i/dt = sum_{j: phi_ij > 0} phi_ij [ u_j - u_i + |v_i - v_j|^2 / 2 ]
+// This conserves mass, momentum and total energy exactly, does not depend on the frame, and
+// keeps u positive (a receiver's u moves towards the donor's; the |v_ij|^2/2 is the kinetic
+// energy the mixing dissipates). Form "paper" is Eqs. (26)-(27) as printed,
 //   m_i dv_i/dt = sum_j phi_ij v_j,   m_i du_i/dt = sum_j phi_ij (v_j^2/2 + u_j),
-// which also conserves both sums but accelerates a uniformly moving interface (it is not
-// Galilean invariant); it is kept for comparison.
+// which also conserves both sums but is not Galilean invariant (it accelerates a uniformly
+// moving interface) and takes the receiver's energy out of a donor (a heavy, cold particle
+// next to a light, hot one is driven to u < 0). It is kept for comparison.
 #include <cmath>
 
 #include "sph/pair_loop.hpp"
@@ -46,8 +49,9 @@ struct MultimassCorrection {
     acc.dmdt += phi;
     const double k = phi * s.inv_m;
     if constexpr (Form == MultimassForm::Conservative) {
-      acc.a -= (0.5 * k) * pr.vij;  // (v_j - v_i)/2 = -v_ij/2
-      acc.dudt += k * (0.5 * (f.u[pr.j] - s.u) + 0.25 * pr.vij.squaredNorm());
+      if (phi <= 0.0) return;  // i is the donor: its v and u stay as they are
+      acc.a -= k * pr.vij;     // v_j - v_i = -v_ij
+      acc.dudt += k * (f.u[pr.j] - s.u + 0.5 * pr.vij.squaredNorm());
     } else {
       Vec<D> vj;
       for (int d = 0; d < D; ++d) vj[d] = f.v[d][pr.j];

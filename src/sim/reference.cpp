@@ -246,11 +246,54 @@ ReferenceResult sedov_blast(const ReferenceSpec& ref, const Particles<D>& P, dou
   return r;
 }
 
+// The initial state carried along at `velocity`: each particle is compared with the region
+// its position came from. The blips of a contact at uniform pressure are what remains.
+template <int D>
+ReferenceResult advection(const ReferenceSpec& ref, const Particles<D>& P, double t, const Scene& scene) {
+  ReferenceResult r;
+  r.kind = "advection";
+  auto origin_region = [&](std::size_t i) {
+    std::array<double, D> x0;
+    for (int d = 0; d < D; ++d) {
+      const double lo = scene.domain.min[d], L = scene.domain.max[d] - lo;
+      const double x = P.x[d][i] - ref.velocity[d] * t;
+      x0[d] = lo + (x - lo) - L * std::floor((x - lo) / L);
+    }
+    std::size_t k = scene.regions.size();
+    while (k-- > 0) {  // the last region containing the point, as the set-up paints them
+      bool in = true;
+      for (int d = 0; d < D; ++d) in = in && x0[d] >= scene.regions[k].box_min[d] && x0[d] < scene.regions[k].box_max[d];
+      if (in) return k;
+    }
+    return std::size_t{0};
+  };
+  double vol = 0.0, e_rho = 0.0, e_v = 0.0, e_p = 0.0, blip = 0.0, dv = 0.0;
+  for (std::size_t i = 0; i < P.n_real; ++i) {
+    const RegionSpec& reg = scene.regions[origin_region(i)];
+    const double V = 1.0 / P.n[i];
+    double v2 = 0.0;
+    for (int d = 0; d < D; ++d) v2 += (P.v[d][i] - ref.velocity[d]) * (P.v[d][i] - ref.velocity[d]);
+    e_rho += V * std::abs(P.rho[i] - reg.density);
+    e_v += V * std::sqrt(v2);
+    e_p += V * std::abs(P.p[i] - ref.pressure);
+    blip = std::max(blip, std::abs(P.p[i] / ref.pressure - 1.0));
+    dv = std::max(dv, std::sqrt(v2));
+    vol += V;
+    ++r.samples;
+  }
+  r.l1["density"] = e_rho / vol;
+  r.l1["velocity"] = e_v / vol;
+  r.l1["pressure"] = e_p / vol;
+  r.metrics["max_pressure_deviation_relative"] = blip;
+  r.metrics["max_velocity_deviation"] = dv;
+  return r;
+}
+
 }  // namespace
 
 template <int D>
 std::optional<ReferenceResult> evaluate_reference(const ReferenceSpec& ref, const Particles<D>& P, double time,
-                                                  double spacing) {
+                                                  double spacing, const Scene* scene) {
   if (!(time > 0.0)) return std::nullopt;
   switch (ref.kind) {
     case ReferenceSpec::Kind::None: return std::nullopt;
@@ -258,11 +301,16 @@ std::optional<ReferenceResult> evaluate_reference(const ReferenceSpec& ref, cons
     case ReferenceSpec::Kind::WallReflection: return wall_reflection(ref, P, time, spacing);
     case ReferenceSpec::Kind::Noh: return noh_implosion(ref, P, time, spacing);
     case ReferenceSpec::Kind::Sedov: return sedov_blast(ref, P, time, spacing);
+    case ReferenceSpec::Kind::Advection:
+      if (scene) return advection(ref, P, time, *scene);
+      return std::nullopt;
   }
   return std::nullopt;
 }
 
-template std::optional<ReferenceResult> evaluate_reference<1>(const ReferenceSpec&, const Particles<1>&, double, double);
-template std::optional<ReferenceResult> evaluate_reference<2>(const ReferenceSpec&, const Particles<2>&, double, double);
+template std::optional<ReferenceResult> evaluate_reference<1>(const ReferenceSpec&, const Particles<1>&, double, double,
+                                                              const Scene*);
+template std::optional<ReferenceResult> evaluate_reference<2>(const ReferenceSpec&, const Particles<2>&, double, double,
+                                                              const Scene*);
 
 }  // namespace bsph

@@ -23,11 +23,11 @@ struct ReferenceResult {
 // `spacing` sets the bin width of the front finder (about one particle spacing).
 template <int D>
 std::optional<ReferenceResult> evaluate_reference(const ReferenceSpec& ref, const Particles<D>& P, double time,
-                                                  double spacing);
+                                                  double spacing, const Scene* scene = nullptr);
 
 extern template std::optional<ReferenceResult> evaluate_reference<1>(const ReferenceSpec&, const Particles<1>&,
-                                                                     double, double);
+                                                                     double, double, const Scene*);
 extern template std::optional<ReferenceResult> evaluate_reference<2>(const ReferenceSpec&, const Particles<2>&,
-                                                                     double, double);
+                                                                     double, double, const Scene*);
 
 }  // namespace bsph

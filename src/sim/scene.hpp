@@ -121,7 +121,11 @@ struct GasSpec {
 };
 
 struct ReferenceSpec {
-  enum class Kind { None, Riemann, WallReflection, Noh, Sedov } kind = Kind::None;
+  enum class Kind { None, Riemann, WallReflection, Noh, Sedov, Advection } kind = Kind::None;
+  // Advection: the initial regions translated at `velocity` through a periodic box (every
+  // region must move at that velocity); the L1 norms cover the whole box.
+  std::vector<double> velocity;
+  double pressure = 0.0;  // the uniform pressure of an advected contact
   // Riemann problem along x: initial discontinuity at x0 between left and right.
   // WallReflection: the Riemann problem's right shock reflecting from a rigid wall at wall_x
   // (left = the incident post-shock state, right = the gas at rest ahead of it).
@@ -140,6 +144,13 @@ struct ReferenceSpec {
   double r_max = 0.0;
 };
 
+// A pressure gauge: the kernel-interpolated pressure at a fixed point, every step.
+struct GaugeSpec {
+  std::string name;
+  std::vector<double> position;  // m
+  int line = 0;                  // where the scene defines it (for messages)
+};
+
 struct Scene {
   std::string source;  // file the scene came from
   std::vector<std::string> warnings;  // accepted, but worth telling the user
@@ -156,6 +167,7 @@ struct Scene {
   std::vector<RegionSpec> regions;
   std::vector<EnergyDepositSpec> deposits;
   OutputSpec output;
+  std::vector<GaugeSpec> gauges;
   ReferenceSpec reference;
 };
 

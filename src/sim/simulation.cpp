@@ -1,3 +1,5 @@
+#include <fmt/format.h>
+
 #include "sim/simulation.hpp"
 
 #include <algorithm>
@@ -51,8 +53,7 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene) {
     ec.multimass = P.n_real > 0 && *lo != *hi;
     ec.multimass_form = scene.multimass.paper_form ? MultimassForm::Paper : MultimassForm::Conservative;
     ec.eps_psi = scene.multimass.eps_psi;
-    sim->notes.push_back(ec.multimass ? "multimass correction on (particle masses range over a factor " +
-                                            std::to_string(*hi / *lo) + ")"
+    sim->notes.push_back(ec.multimass ? fmt::format("multimass correction on (particle masses range over a factor {:.4g})", *hi / *lo)
                                       : "multimass correction not assembled: every particle has the same mass");
   }
   ec.reorder_interval = scene.numerics.reorder_interval;

@@ -43,24 +43,35 @@ class PredictorCorrector {
     const bool mass = !f.dmdt.empty();
     if (mass) m0_.assign(P.m.begin(), P.m.begin() + n);
     const double half = 0.5 * dt;
+    // With evolving masses (the multimass correction) the momentum m v and internal energy
+    // m u are what is advanced: their rates sum to zero over all particles, so momentum stays
+    // conserved to round-off in time too (advancing m and v separately leaves a dt^2 m' a).
+    auto advance = [&](std::size_t i, double tau, double mr, double ur) {
+      const double m1 = m0_[i] + tau * f.dmdt[i];
+      for (int d = 0; d < D; ++d) P.v[d][i] = (m0_[i] * v0_[d][i] + tau * (f.dmdt[i] * P.v[d][i] + mr * f.a[d][i])) / m1;
+      P.u[i] = (m0_[i] * u0_[i] + tau * (f.dmdt[i] * ur + mr * f.dudt[i])) / m1;
+      P.m[i] = m1;
+    };
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {  // Eq. (32)
-      for (int d = 0; d < D; ++d) {
-        P.x[d][i] = x0_[d][i] + half * v0_[d][i];
-        P.v[d][i] = v0_[d][i] + half * f.a[d][i];
+      for (int d = 0; d < D; ++d) P.x[d][i] = x0_[d][i] + half * v0_[d][i];
+      if (mass) {
+        advance(i, half, m0_[i], u0_[i]);
+        continue;
       }
+      for (int d = 0; d < D; ++d) P.v[d][i] = v0_[d][i] + half * f.a[d][i];
       P.u[i] = u0_[i] + half * f.dudt[i];
-      if (mass) P.m[i] = m0_[i] + half * f.dmdt[i];
     }
     evaluate(Stage::Half, half);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {  // Eqs. (33)-(34)
-      for (int d = 0; d < D; ++d) {
-        P.x[d][i] = x0_[d][i] + dt * P.v[d][i];
-        P.v[d][i] = v0_[d][i] + dt * f.a[d][i];
+      for (int d = 0; d < D; ++d) P.x[d][i] = x0_[d][i] + dt * P.v[d][i];
+      if (mass) {
+        advance(i, dt, P.m[i], P.u[i]);  // rates at the half step, from the half-step state
+        continue;
       }
+      for (int d = 0; d < D; ++d) P.v[d][i] = v0_[d][i] + dt * f.a[d][i];
       P.u[i] = u0_[i] + dt * f.dudt[i];
-      if (mass) P.m[i] = m0_[i] + dt * f.dmdt[i];
     }
     evaluate(Stage::Full, half);
   }

@@ -22,6 +22,8 @@ struct Case {
   std::map<std::string, double> l1;       // bounds
   std::map<std::string, double> metrics;  // bounds on |value|
   double energy_drift;
+  double min_pressure = 0.0;  // floor on the smallest pressure any particle had (a stiffened
+                              // gas admits tension, p > -p_inf)
 };
 
 class Stability : public testing::TestWithParam<Case> {};
@@ -36,7 +38,7 @@ TEST_P(Stability, CompletesPositiveAndAccurate) {
   const auto& pos = s["positivity"];
   EXPECT_GT(pos["min_density"]["value"].get<double>(), 0.0);
   EXPECT_GE(pos["min_internal_energy"]["value"].get<double>(), 0.0);
-  EXPECT_GE(pos["min_pressure"]["value"].get<double>(), 0.0);
+  EXPECT_GE(pos["min_pressure"]["value"].get<double>(), c.min_pressure);
   for (const auto& [k, bound] : c.l1) {
     const double e = s["errors"]["L1"][k].get<double>();
     RecordProperty("L1_" + k, std::to_string(e));
@@ -70,6 +72,9 @@ INSTANTIATE_TEST_SUITE_P(
         // measured: density 1.009, internal_energy 0.03737, pressure 0.3023, velocity 0.06874; post_shock_density_relative_error -0.103, shock_radius_error 0.0157; energy drift 0.000761
         Case{"noh_2d", 0.02, {{"density", 1.11}, {"velocity", 0.0756}, {"pressure", 0.333}, {"internal_energy", 0.0411}}, {{"post_shock_density_relative_error", 0.114}, {"shock_radius_error", 0.0173}}, 0.0015},
         // measured: density 0.1832, pressure 0.08084, velocity 0.08683; peak_density_relative_error -0.369, shock_radius_error 0.0246; energy drift 0.00385
+        // measured (bench/interface_convergence.sh): density 3.243, internal_energy 1.286e+05, pressure 7.266e+06,
+        // velocity 50.49; energy drift 1.29e-05; min pressure -4.36e+08 Pa (tension in the water at the start)
+        Case{"water_air_tube", 0.0025, {{"density", 3.57}, {"velocity", 55.5}, {"pressure", 8.0e+06}, {"internal_energy", 1.41e+05}}, {}, 2.6e-05, -4.8e+08},
         Case{"sedov_2d", 0.02, {{"density", 0.201}, {"velocity", 0.0955}, {"pressure", 0.0889}}, {{"peak_density_relative_error", 0.406}, {"shock_radius_error", 0.0271}}, 0.0077}),
     [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
 

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <sys/wait.h>
@@ -44,11 +45,15 @@ TEST(Cli, HelpExplainsEveryOption) {
 TEST(Cli, UnknownOptionIsBadInput) { EXPECT_EQ(run("run --frobnicate x.toml").code, 2); }
 
 TEST(Cli, CheckAcceptsTheShippedCases) {
-  for (const char* c : {"cases/sod_1d.toml", "cases/sod_2d.toml"}) {
-    const auto r = run("check " + test::source_path(c));
-    EXPECT_EQ(r.code, 0) << r.output;
+  int checked = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(test::source_path("cases"))) {
+    if (e.path().extension() != ".toml") continue;
+    const auto r = run("check " + e.path().string());
+    EXPECT_EQ(r.code, 0) << e.path() << "\n" << r.output;
     EXPECT_NE(r.output.find("is valid"), std::string::npos) << r.output;
+    ++checked;
   }
+  EXPECT_GE(checked, 17);
 }
 
 TEST(Cli, BadSceneExitsWithTwoAndCreatesNothing) {

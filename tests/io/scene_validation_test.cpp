@@ -129,6 +129,20 @@ TEST(SceneValidation, ManyIssuesAreReportedTogether) {
   EXPECT_NE(e.find("region[0].density"), std::string::npos) << e;
 }
 
+TEST(SceneValidation, GaugesNeedAUniqueNameAndAPointInTheDomain) {
+  const Scene ok = parse_scene_text(good + "[[gauge]]\nname = \"S1\"\nposition = [0.19]\n", "good.toml");
+  ASSERT_EQ(ok.gauges.size(), 1u);
+  EXPECT_EQ(ok.gauges[0].name, "S1");
+  const auto outside = issues_of(good + "[[gauge]]\nname = \"S1\"\nposition = [1.5]\n");
+  EXPECT_NE(outside.find("gauge[0].position: the gauge lies outside the domain: along x at 1.5 m"), std::string::npos) << outside;
+  const auto twice = issues_of(good + "[[gauge]]\nname = \"A\"\nposition = [0.1]\n[[gauge]]\nname = \"A\"\nposition = [0.2]\n");
+  EXPECT_NE(twice.find("a gauge named \"A\" is already defined"), std::string::npos) << twice;
+  const auto spaces = issues_of(good + "[[gauge]]\nname = \"S 1\"\nposition = [0.1]\n");
+  EXPECT_NE(spaces.find("gauge[0].name: expected a non-empty name of letters"), std::string::npos) << spaces;
+  const auto missing = issues_of(good + "[[gauge]]\nname = \"S1\"\n");
+  EXPECT_NE(missing.find("gauge[0].position"), std::string::npos) << missing;
+}
+
 TEST(SceneValidation, OverridesAreValidatedLikeTheFile) {
   const Scene s = parse_scene_text(good, "good.toml", {"resolution.spacing=0.005", "region[0].density=2",
                                                        "kernel.type=cubic_spline", "viscosity.alpha=0.5"});

@@ -1,0 +1,112 @@
+// Material interfaces (bench/interface_convergence.sh, docs/validation.md):
+//  - two-material shock tubes (air into aqueous foam, air into polystyrene foam) at the
+//    smallest resolution of their convergence study: completion, positivity, L1 errors against
+//    the exact two-material Riemann solution and the transmitted shock's position within the
+//    measured values + 10 %;
+//  - the density-ratio-100 contact advected through a periodic box: the pressure blip of the
+//    corrected run within its measured value + 10 %, and below the uncorrected run's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "io/run_directory.hpp"
+#include "io/scene_parser.hpp"
+#include "support/temp_dir.hpp"
+
+namespace bsph {
+namespace {
+
+nlohmann::json run_case(const std::string& file, std::vector<std::string> overrides) {
+  test::TempDir dir("interface");
+  overrides.push_back("output.interval=0");
+  const Scene scene = parse_scene_file(test::source_path("cases/" + file), overrides);
+  return run_scene(scene, {dir / "run", 0, false, false});
+}
+
+struct Tube {
+  std::string file;
+  double spacing;
+  std::map<std::string, double> l1;  // bounds
+  double shock_x_error;              // bound on |error| in m
+  double energy_drift;
+};
+
+class TwoMaterialTube : public testing::TestWithParam<Tube> {};
+
+TEST_P(TwoMaterialTube, MatchesTheExactRiemannSolution) {
+  const Tube& c = GetParam();
+  const auto s = run_case(c.file, {"resolution.spacing=" + std::to_string(c.spacing)});
+  ASSERT_EQ(s["status"], "completed");
+  EXPECT_GT(s["positivity"]["min_density"]["value"].get<double>(), 0.0);
+  EXPECT_GT(s["positivity"]["min_pressure"]["value"].get<double>(), 0.0);
+  for (const auto& [k, bound] : c.l1) {
+    const double e = s["errors"]["L1"][k].get<double>();
+    RecordProperty("L1_" + k, std::to_string(e));
+    EXPECT_LT(e, bound) << "L1 " << k;
+  }
+  EXPECT_LT(std::abs(s["errors"]["metrics"]["right_shock_x_error"].get<double>()), c.shock_x_error);
+  EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), c.energy_drift);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, TwoMaterialTube,
+    testing::Values(
+        // measured at dx 2e-3: density 0.6888, velocity 0.7255, pressure 4773, internal_energy 826.9;
+        // right_shock_x_error 4.13e-4 m (0.21 dx); energy drift 3.95e-7
+        Tube{"materials/air_aqueous_foam_tube.toml", 2e-3,
+             {{"density", 0.758}, {"velocity", 0.798}, {"pressure", 5250.0}, {"internal_energy", 910.0}}, 4.6e-4, 8e-7},
+        // measured at dx 2e-3: density 0.0978, velocity 0.8163, pressure 9154, internal_energy 316.1;
+        // right_shock_x_error -1.07e-4 m; energy drift 4.46e-6
+        Tube{"materials/air_polystyrene_tube.toml", 2e-3,
+             {{"density", 0.108}, {"velocity", 0.898}, {"pressure", 10070.0}, {"internal_energy", 348.0}}, 1.2e-4, 9e-6}),
+    [](const testing::TestParamInfo<Tube>& info) {
+      std::string n = info.param.file.substr(info.param.file.find('/') + 1);
+      return n.substr(0, n.find('.'));
+    });
+
+// Measured (seed 1 of bench/interface_convergence.sh): max |p/p0 - 1| 0.389 with the correction,
+// 0.736 without; L1 pressure 0.0279 and 0.0347.
+TEST(ContactAdvection, CorrectionBoundsThePressureBlip) {
+  const auto on = run_case("validation/contact_advection.toml", {});
+  const auto off = run_case("validation/contact_advection.toml", {"multimass.enabled=false"});
+  ASSERT_EQ(on["status"], "completed");
+  ASSERT_EQ(off["status"], "completed");
+  const double blip_on = on["errors"]["metrics"]["max_pressure_deviation_relative"].get<double>();
+  const double blip_off = off["errors"]["metrics"]["max_pressure_deviation_relative"].get<double>();
+  RecordProperty("blip_corrected", std::to_string(blip_on));
+  RecordProperty("blip_uncorrected", std::to_string(blip_off));
+  EXPECT_LT(blip_on, 0.43);
+  EXPECT_LT(blip_on, blip_off);
+  EXPECT_LT(on["errors"]["L1"]["pressure"].get<double>(), 0.031);
+  // The correction exchanges mass; the totals stay to round-off.
+  EXPECT_LT(on["conservation"]["mass"]["relative_drift"].get<double>(), 1e-13);
+  EXPECT_LT(on["conservation"]["momentum"]["relative_drift"].get<double>(), 1e-13);
+}
+
+// The aqueous-foam tube of Sec. III A at 650 particles (8x the paper's spacing), to 0.35 ms:
+// 2 cm of foam against the end wall delays the blast's arrival at S3 and raises the wall's
+// peak. Measured (scripts/sembian_sweep.sh settings): S3 arrival 0.2293 ms without foam,
+// 0.2962 ms with (0.2160 and 0.2783 at 1300 particles); S1 arrival 0.0996 ms in both;
+// S3 peak 73.4 and 187.7 bar. Bounds: the delay within 10 %, S1 within 2 %, peak ratio > 2.
+TEST(SembianFoamTube, FoamDelaysTheArrivalAtTheWall) {
+  const std::vector<std::string> coarse{"resolution.spacing=5.5076923e-4", "scene.end_time=3.5e-4"};
+  auto no_foam = coarse;
+  no_foam.insert(no_foam.end(), {"region[2].material=air", "region[2].density=1.17"});
+  const auto air = run_case("validation/sembian_foam_tube.toml", no_foam);
+  const auto foam = run_case("validation/sembian_foam_tube.toml", coarse);
+  ASSERT_EQ(air["status"], "completed");
+  ASSERT_EQ(foam["status"], "completed");
+  auto arrival = [](const nlohmann::json& s, const char* g) { return s["gauges"][g]["arrival_time_s"].get<double>(); };
+  auto peak = [](const nlohmann::json& s, const char* g) { return s["gauges"][g]["peak_pressure_Pa"].get<double>(); };
+  const double delay = arrival(foam, "S3") - arrival(air, "S3");
+  RecordProperty("S3_delay_s", std::to_string(delay));
+  EXPECT_NEAR(delay, 0.0669e-3, 0.1 * 0.0669e-3);
+  EXPECT_NEAR(arrival(air, "S1"), 0.0996e-3, 0.02 * 0.0996e-3);
+  EXPECT_NEAR(arrival(air, "S1"), arrival(foam, "S1"), 1e-6 * arrival(air, "S1"));  // no wave has met the foam yet
+  EXPECT_GT(peak(foam, "S3"), 2.0 * peak(air, "S3"));
+}
+
+}  // namespace
+}  // namespace bsph
