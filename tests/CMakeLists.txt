@@ -18,7 +18,7 @@ blastsph_test(diagnostics_tests diagnostics/riemann_exact_test.cpp diagnostics/s
 blastsph_test(io_tests io/scene_validation_test.cpp io/cli_test.cpp)
 blastsph_test(integration_tests integration/sod_test.cpp integration/determinism_test.cpp integration/guard_test.cpp
               integration/stability_test.cpp integration/interface_test.cpp
-              integration/gauge_test.cpp)
+              integration/gauge_test.cpp integration/open_boundary_test.cpp)
 add_dependencies(integration_tests blastsph)
 
 foreach(t sph_tests physics_tests materials_tests diagnostics_tests io_tests integration_tests)

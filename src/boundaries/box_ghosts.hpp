@@ -33,8 +33,14 @@ class BoxGhosts {
   // Puts every real particle back into the box.
   ConfineReport confine(Particles<D>& P) const;
 
-  // Drops old ghosts and appends the images of every real within `width` of a face.
-  void build(Particles<D>& P, double width);
+  // Drops old ghosts, lets `inject` append neighbour-only particles of prescribed state (the
+  // open boundaries' buffers; they are imaged across periodic faces like reals), then appends
+  // the images of every particle within `width` of a face.
+  template <class Inject>
+  void build(Particles<D>& P, double width, Inject&& inject);
+  void build(Particles<D>& P, double width) {
+    build(P, width, [](Particles<D>&) {});
+  }
 
   // Copies the fields solved on the reals (h, n, rho, omega, p, c, ...) to their ghosts.
   void refresh_state(Particles<D>& P) const;
@@ -61,6 +67,8 @@ typename BoxGhosts<D>::ConfineReport BoxGhosts<D>::confine(Particles<D>& P) cons
         x = lo + (x - lo) - L * std::floor((x - lo) / L);
         if (x >= hi) x = lo;  // round-off at the upper face
         ++rep.wrapped;
+      } else if (box_.open(d, x < lo ? 0 : 1)) {
+        continue;  // the open boundary's buffer takes it at the next full step
       } else {
         // Specular reflection keeps the particle's energy; the wall takes the momentum.
         if (x < lo) x = 2.0 * lo - x;
@@ -89,13 +97,16 @@ void BoxGhosts<D>::add_ghost(Particles<D>& P, std::size_t from, int axis, double
   P.h[g] = P.h[from];
   P.material[g] = P.material[from];
   P.id[g] = P.id[from];
-  source_.push_back(from < P.n_real ? static_cast<std::uint32_t>(from) : source_[from - P.n_real]);
+  source_.push_back(from < P.n_real ? static_cast<std::uint32_t>(from) : source_[from - P.n_real]);  // a buffer's is itself
 }
 
 template <int D>
-void BoxGhosts<D>::build(Particles<D>& P, double width) {
+template <class Inject>
+void BoxGhosts<D>::build(Particles<D>& P, double width, Inject&& inject) {
   P.resize(P.n_real);
   source_.clear();
+  inject(P);
+  for (std::size_t g = P.n_real; g < P.size(); ++g) source_.push_back(static_cast<std::uint32_t>(g));  // their own source
   for (int d = 0; d < D; ++d) {
     const double lo = box_.lo[d], hi = box_.hi[d], L = hi - lo;
     const std::size_t existing = P.size();  // reals and the ghosts of earlier axes

@@ -17,6 +17,7 @@
 #include "io/run_recorder.hpp"
 #include "io/scene_writer.hpp"
 #include "io/vtk_series_writer.hpp"
+#include "io/wall_load_recorder.hpp"
 #include "sim/reference.hpp"
 #include "sim/simulation.hpp"
 
@@ -28,7 +29,7 @@ namespace {
 
 // The files a run writes; --overwrite removes only these, never anything else in DIR.
 bool is_run_file(const std::string& name) {
-  static const std::regex pattern(R"((particles(_\d+)?\.(pvd|vtp)|summary\.json|scene\.resolved\.toml|failure\.vtp|reference\.csv|gauges\.csv)(\.tmp\.\d+)?)");
+  static const std::regex pattern(R"((particles(_\d+)?\.(pvd|vtp)|summary\.json|scene\.resolved\.toml|failure\.vtp|reference\.csv|gauges\.csv|wall_load\.csv)(\.tmp\.\d+)?)");
   return std::regex_match(name, pattern);
 }
 
@@ -107,6 +108,14 @@ json run_d(const Scene& scene, const RunOptions& opt) {
   driver.add_observer(&progress);
   GaugeRecorder<D> gauges(scene.gauges, scene.kernel.type);
   if (!gauges.empty()) driver.add_observer(&gauges);
+  std::unique_ptr<WallLoadRecorder<D>> wall_load;
+  if (scene.wall_load.enabled) {
+    const auto& w = scene.wall_load;
+    const double at = w.side ? sim->box.hi[w.axis] : sim->box.lo[w.axis];
+    wall_load = std::make_unique<WallLoadRecorder<D>>(WallLoad<D>(scene.kernel.type, w.axis, at, sim->box.lo, sim->box.hi, scene.spacing),
+                                                 w.p0, D == 1 ? w.height : 1.0);
+    driver.add_observer(wall_load.get());
+  }
 
   json summary;
   summary["blastsph_version"] = BLASTSPH_VERSION;
@@ -127,6 +136,7 @@ json run_d(const Scene& scene, const RunOptions& opt) {
   summary["status"] = failure ? "failed" : "completed";
   summary["end_time"] = scene.info.end_time;
   summary["time_reached"] = info.time;
+  summary["particles_final"] = P.n_real;  // differs from particles where open faces exchange them
   summary["steps"] = info.step;
   summary["wall_s"] = wall;
   summary["cpu_s"] = cpu;
@@ -169,6 +179,16 @@ json run_d(const Scene& scene, const RunOptions& opt) {
       if (!e->profile_csv.empty()) summary["errors"]["profile"] = "reference.csv";
       if (!e->profile_csv.empty()) write_file_atomic(opt.out / "reference.csv", e->profile_csv);
     }
+  }
+  if (wall_load) {  // also after a failure, up to it
+    write_file_atomic(opt.out / "wall_load.csv", wall_load->csv());
+    summary["wall_load"] = wall_load->summary();
+  }
+  if (sim->open) {
+    const auto& c = sim->open->counts();
+    summary["open_boundaries"] = {{"entered", c.entered}, {"absorbed_at_inflow", c.absorbed}, {"left_at_outflow", c.left},
+                                  {"mass_in", c.mass_in}, {"mass_out", c.mass_out},
+                                  {"note", "mass, momentum and energy cross the open faces: conservation drifts include the fluxes"}};
   }
   if (!gauges.empty()) {  // also after a failure: the histories up to it are kept
     write_file_atomic(opt.out / "gauges.csv", gauges.csv());

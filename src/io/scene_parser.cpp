@@ -183,8 +183,13 @@ struct Parser {
       t->finish();
       return;
     }
-    const std::vector<std::string> kinds = {"periodic", "mirror"};
-    auto kind_of = [](const std::string& k) { return k == "periodic" ? FaceKind::Periodic : FaceKind::Mirror; };
+    const std::vector<std::string> kinds = {"periodic", "mirror", "inflow", "outflow"};
+    auto kind_of = [](const std::string& k) {
+      return k == "periodic" ? FaceKind::Periodic
+             : k == "inflow" ? FaceKind::Inflow
+             : k == "outflow" ? FaceKind::Outflow
+                              : FaceKind::Mirror;
+    };
     for (int d = 0; d < D; ++d) {
       const std::string ax = axis_name[d], kmin = ax + "_min", kmax = ax + "_max";
       auto both = b->string(ax, kinds);
@@ -199,6 +204,12 @@ struct Parser {
         b->issue(ax, "give either " + ax + " or " + kmin + "/" + kmax + ", not both");
       if ((s.domain.faces[d][0] == FaceKind::Periodic) != (s.domain.faces[d][1] == FaceKind::Periodic))
         b->issue(b->has(kmin) ? kmin : kmax, "a periodic boundary needs both faces of the axis periodic");
+      // Open faces: an inflow at x_min, an outflow at x_max (the buffers run along x).
+      const auto open_face = [&](int side, FaceKind k) { return s.domain.faces[d][side] == k; };
+      if (open_face(1, FaceKind::Inflow) || (d > 0 && open_face(0, FaceKind::Inflow)))
+        b->issue(b->has(kmin) ? (d > 0 ? kmin : kmax) : ax, "an inflow face can only be x_min");
+      if (open_face(0, FaceKind::Outflow) || (d > 0 && open_face(1, FaceKind::Outflow)))
+        b->issue(b->has(kmax) ? (d > 0 ? kmax : kmin) : ax, "an outflow face can only be x_max");
     }
     b->finish();
     t->finish();
@@ -401,6 +412,75 @@ struct Parser {
       t.finish();
       s.deposits.push_back(d);
     }
+  }
+
+  // [inflow]: what an inflow face feeds in (paper Eqs. 38-40, or a uniform state).
+  void inflow_table(TableReader& root) {
+    const bool face = !s.domain.faces.empty() && s.domain.faces[0][0] == FaceKind::Inflow;
+    auto t = root.table("inflow");
+    if (!t) {
+      if (face) root.missing("inflow", "an [inflow] table (material, profile, ...) for the inflow face x_min");
+      return;
+    }
+    if (!face) t->issue("material", "an [inflow] table needs domain.boundary.x_min = \"inflow\"");
+    std::vector<std::string> names;
+    for (const auto& m : s.materials) names.push_back(m.name);
+    InflowBoundarySpec in;
+    in.material = t->required_string("material", names).value_or("");
+    InflowSpec& p = in.profile;
+    for (const auto& m : s.materials)
+      if (m.name == in.material) {
+        if (m.eos != "ideal_gas") t->issue("material", "the inflow's Eqs. (39)-(40) need an ideal gas (gamma)");
+        else p.gamma = m.parameters.at("gamma");
+      }
+    const std::string kind = t->string("profile", {"friedlander", "uniform"}).value_or("friedlander");
+    p.profile = kind == "uniform" ? InflowSpec::Profile::Uniform : InflowSpec::Profile::Friedlander;
+    p.p0 = t->number_or("p0", p.p0, Bound::positive());
+    p.rho0 = t->number_or("rho0", p.rho0, Bound::positive());
+    const char* friedlander_keys[] = {"peak_overpressure_ratio", "positive_duration", "decay", "after_positive_phase"};
+    const char* uniform_keys[] = {"density", "pressure", "velocity"};
+    if (p.profile == InflowSpec::Profile::Friedlander) {
+      p.peak_ratio = t->number_or("peak_overpressure_ratio", p.peak_ratio, Bound::positive());
+      p.positive_duration = t->number_or("positive_duration", p.positive_duration, Bound::positive());
+      p.decay = t->number_or("decay", p.decay, Bound::non_negative());
+      const auto after = t->string("after_positive_phase", {"ambient", "negative_phase"}).value_or("ambient");
+      p.after = after == "negative_phase" ? InflowSpec::After::NegativePhase : InflowSpec::After::Ambient;
+      for (const char* k : uniform_keys)
+        if (t->has(k)) t->issue(k, "only for profile = \"uniform\"");
+    } else {
+      p.uniform.rho = t->required_number("density", Bound::positive()).value_or(1.0);
+      p.uniform.p = t->required_number("pressure", Bound::positive()).value_or(1.0);
+      p.uniform.v = t->required_number("velocity", Bound::non_negative()).value_or(0.0);
+      p.rho0 = t->number_or("rho0", p.uniform.rho, Bound::positive());  // sets the particles' mass
+      for (const char* k : friedlander_keys)
+        if (t->has(k)) t->issue(k, "only for profile = \"friedlander\"");
+    }
+    in.depth_supports = t->number_or("depth", in.depth_supports, Bound::at_least(1.0));
+    t->finish();
+    s.inflow = in;
+  }
+
+  // [wall_load]: the force on a mirror face.
+  void wall_load_table(TableReader& root) {
+    auto t = root.table("wall_load");
+    if (!t) return;
+    WallLoadSpec& w = s.wall_load;
+    w.enabled = true;
+    std::vector<std::string> faces;
+    for (int d = 0; d < D; ++d) {
+      faces.push_back(std::string(axis_name[d]) + "_min");
+      faces.push_back(std::string(axis_name[d]) + "_max");
+    }
+    const std::string face = t->string("face", faces).value_or("x_max");
+    w.axis = face[0] - 'x';
+    w.side = face.ends_with("_max") ? 1 : 0;
+    if (!s.domain.faces.empty() && s.domain.faces[w.axis][w.side] != FaceKind::Mirror)
+      t->issue("face", "the wall load needs a mirror (rigid wall) face; " + face + " is not one");
+    if (s.inflow) w.p0 = t->number_or("p0", s.inflow->profile.p0, Bound::any());
+    else w.p0 = t->required_number("p0", Bound::any()).value_or(0.0);
+    if (D == 1) w.height = t->number_or("height", w.height, Bound::positive());
+    else if (t->has("height")) t->issue("height", "only in 1D (a 2D wall's length is the domain's)");
+    t->finish();
   }
 
   // [[gauge]]: named points where the pressure is recorded every step (gauges.csv).
@@ -628,6 +708,8 @@ Scene parse_table(toml::table& doc, const std::string& source, const std::vector
     p.regions(root);
     p.deposits(root);
     p.gauges(root);
+    p.inflow_table(root);
+    p.wall_load_table(root);
     p.output_table(root);
     p.reference_table(root);
     root.finish();

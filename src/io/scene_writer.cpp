@@ -13,7 +13,15 @@ toml::array numbers(const std::vector<double>& v) {
   return a;
 }
 
-const char* face_name(FaceKind k) { return k == FaceKind::Periodic ? "periodic" : "mirror"; }
+const char* face_name(FaceKind k) {
+  switch (k) {
+    case FaceKind::Periodic: return "periodic";
+    case FaceKind::Inflow: return "inflow";
+    case FaceKind::Outflow: return "outflow";
+    case FaceKind::Mirror: break;
+  }
+  return "mirror";
+}
 
 toml::table state(const RiemannStateSpec& st) {
   return toml::table{{"density", st.density}, {"velocity", st.velocity}, {"pressure", st.pressure}};
@@ -105,6 +113,29 @@ std::string resolved_scene_toml(const Scene& s) {
     toml::array gauges;
     for (const auto& g : s.gauges) gauges.push_back(toml::table{{"name", g.name}, {"position", numbers(g.position)}});
     root.insert("gauge", std::move(gauges));
+  }
+  if (s.inflow) {
+    const InflowSpec& p = s.inflow->profile;
+    toml::table t{{"material", s.inflow->material}, {"p0", p.p0}, {"rho0", p.rho0}, {"depth", s.inflow->depth_supports}};
+    if (p.profile == InflowSpec::Profile::Uniform) {
+      t.insert("profile", "uniform");
+      t.insert("density", p.uniform.rho);
+      t.insert("pressure", p.uniform.p);
+      t.insert("velocity", p.uniform.v);
+    } else {
+      t.insert("profile", "friedlander");
+      t.insert("peak_overpressure_ratio", p.peak_ratio);
+      t.insert("positive_duration", p.positive_duration);
+      t.insert("decay", p.decay);
+      t.insert("after_positive_phase", p.after == InflowSpec::After::Ambient ? "ambient" : "negative_phase");
+    }
+    root.insert("inflow", std::move(t));
+  }
+  if (s.wall_load.enabled) {
+    const auto& w = s.wall_load;
+    toml::table t{{"face", std::string(1, static_cast<char>('x' + w.axis)) + (w.side ? "_max" : "_min")}, {"p0", w.p0}};
+    if (s.info.dimension == 1) t.insert("height", w.height);
+    root.insert("wall_load", std::move(t));
   }
   toml::array fields;
   for (const auto& f : s.output.fields) fields.push_back(f);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "boundaries/box_ghosts.hpp"
+#include "boundaries/open_buffers.hpp"
 #include "diagnostics/particle_fault.hpp"
 #include "materials/material_table.hpp"
 #include "physics/conductivity_switch.hpp"
@@ -30,10 +31,15 @@ template <int D>
 class Evaluator {
  public:
   virtual ~Evaluator() = default;
+  // Open faces (inflow/outflow buffers), owned by the simulation; only scenes that have them.
+  void attach(OpenBuffers<D>* open) { open_ = open; }
   // Recomputes f (and the solved fields of P) at the current state. ctx.elapsed (time since
   // the last evaluation) predicts h; ctx.may_reorder allows re-sorting the particles by cell
   // (only when no integrator state is live); switches update at half steps.
   virtual EvalReport evaluate(Particles<D>& P, Derivatives<D>& f, const EvalContext& ctx) = 0;
+
+ protected:
+  OpenBuffers<D>* open_ = nullptr;
 };
 
 struct EvaluatorConfig {

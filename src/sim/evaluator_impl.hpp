@@ -31,6 +31,9 @@ class EvaluatorImpl final : public Evaluator<D> {
 
   EvalReport evaluate(Particles<D>& P, Derivatives<D>& f, const EvalContext& ctx) override {
     EvalReport rep;
+    auto* open = this->open_;
+    // Particles enter and leave through open faces only between steps.
+    if (open && (ctx.may_reorder || ctx.first)) open->commit(P, ctx.time);
     rep.reflected = ghosts_.confine(P).reflected;
     if (ctx.may_reorder && cfg_.reorder_interval > 0 && ++full_evaluations_ % cfg_.reorder_interval == 0) reorder(P);
     predict_h(P, ctx.elapsed);
@@ -42,7 +45,9 @@ class EvaluatorImpl final : public Evaluator<D> {
     const double skin = 1.0 + cfg_.density.search_skin;
     double width = K::support * hmax * skin;
     for (int attempt = 0;; ++attempt) {
-      ghosts_.build(P, width);
+      ghosts_.build(P, width, [&](Particles<D>& Q) {
+        if (open) open->inject(Q, ctx.time);
+      });
       // Cells of a third of the typical sweep (h_cap of the last evaluation): wide particles
       // search more cells, everyone else no more than it needs.
       const double sweep = wide_.h_cap() > 0.0 ? std::min(width, K::support * wide_.h_cap() * skin) : width;

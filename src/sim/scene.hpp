@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "boundaries/box_domain.hpp"
+#include "boundaries/inflow_profile.hpp"
 #include "physics/conductivity_switch.hpp"
 #include "physics/viscosity_switch.hpp"
 #include "sph/kernel.hpp"
@@ -144,6 +145,21 @@ struct ReferenceSpec {
   double r_max = 0.0;
 };
 
+// What enters through an inflow face (x_min) and how deep its buffer is.
+struct InflowBoundarySpec {
+  std::string material;
+  InflowSpec profile;
+  double depth_supports = 1.25;  // buffer depth in kernel supports (2h) of the ambient lattice
+};
+
+// The force on a wall face, f_w(t) = integral of (p - p0) over the face.
+struct WallLoadSpec {
+  bool enabled = false;
+  int axis = 0, side = 1;  // the face: x_max by default
+  double p0 = 0.0;         // Pa
+  double height = 1.0;     // m: 1D only, the force is (p - p0) height
+};
+
 // A pressure gauge: the kernel-interpolated pressure at a fixed point, every step.
 struct GaugeSpec {
   std::string name;
@@ -168,6 +184,8 @@ struct Scene {
   std::vector<EnergyDepositSpec> deposits;
   OutputSpec output;
   std::vector<GaugeSpec> gauges;
+  std::optional<InflowBoundarySpec> inflow;
+  WallLoadSpec wall_load;
   ReferenceSpec reference;
 };
 

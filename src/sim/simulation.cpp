@@ -58,6 +58,32 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene) {
   }
   ec.reorder_interval = scene.numerics.reorder_interval;
   sim->evaluator = make_evaluator<D>(ec, sim->box, sim->materials);
+  // Open faces get their buffers; closed boxes have none.
+  if (sim->box.open(0, 0) || sim->box.open(0, 1)) {
+    typename OpenBuffers<D>::Config oc;
+    oc.inflow = sim->box.face[0][0] == FaceKind::Inflow;
+    oc.outflow = sim->box.face[0][1] == FaceKind::Outflow;
+    oc.lo = sim->box.lo;
+    oc.hi = sim->box.hi;
+    oc.spacing = scene.spacing;
+    oc.eta = scene.kernel.eta;
+    oc.depth = (scene.inflow ? scene.inflow->depth_supports : 1.25) * 2.0 * scene.kernel.eta * scene.spacing;
+    if (scene.inflow) {
+      oc.inflow_spec = scene.inflow->profile;
+      for (std::size_t k = 0; k < scene.materials.size(); ++k)
+        if (scene.materials[k].name == scene.inflow->material) {
+          oc.material = static_cast<int>(k);
+          oc.eos = sim->materials[k].eos.get();
+        }
+    }
+    oc.materials = &sim->materials;
+    oc.alpha0 = scene.viscosity.alpha_start;
+    oc.kappa0 = scene.conductivity.kappa_start;
+    sim->open = std::make_unique<OpenBuffers<D>>(oc, static_cast<std::int64_t>(P.n_real));
+    sim->evaluator->attach(sim->open.get());
+    sim->notes.push_back(fmt::format("open faces: {}{}buffer depth {:.4g} m", oc.inflow ? "inflow at x_min, " : "",
+                                     oc.outflow ? "outflow at x_max, " : "", oc.depth));
+  }
 
   sim->driver.end_time = scene.info.end_time;
   sim->driver.output_interval = scene.output.interval;

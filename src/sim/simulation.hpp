@@ -18,6 +18,7 @@ struct Simulation {
   MaterialTable materials;
   BoxDomain<D> box;
   Particles<D> particles;
+  std::unique_ptr<OpenBuffers<D>> open;  // inflow/outflow buffers, when a face is open
   std::unique_ptr<Evaluator<D>> evaluator;
   DriverConfig driver;
   std::vector<LatticeNote> lattice;

@@ -57,6 +57,29 @@ struct Particles {
     field.assign(size(), initial);
   }
 
+  // Open boundaries change the set of real particles between steps (no ghosts present):
+  // add_real appends one at index n_real and returns it; remove_real moves the last real
+  // into slot i.
+  std::size_t add_real() {
+    resize(n_real + 1);
+    return n_real++;
+  }
+  void remove_real(std::size_t i) {
+    const std::size_t last = n_real - 1;
+    if (i != last) {
+      for (int d = 0; d < D; ++d) {
+        x[d][i] = x[d][last];
+        v[d][i] = v[d][last];
+      }
+      for (auto* f : {&m, &u, &h, &n, &rho, &omega, &p, &c, &dndt, &alpha, &kappa, &divv, &gradu})
+        if (!f->empty()) (*f)[i] = (*f)[last];
+      material[i] = material[last];
+      id[i] = id[last];
+    }
+    --n_real;
+    resize(n_real);
+  }
+
   // Applies the permutation new[k] = old[order[k]] to the real particles (ghosts are dropped;
   // they are rebuilt at the next evaluation). Only valid where no other per-particle state is
   // live, i.e. before the evaluation at a full step.

@@ -1,0 +1,301 @@
+#pragma once
+// Open faces on the x axis: an inflow buffer at x_min and an outflow buffer at x_max.
+//
+// Inflow (paper Sec. II D 1): columns of buffer particles, one particle per lattice row in
+// y, fill a layer `depth` deep outside the face. They move with the prescribed velocity
+// v_in(t) and carry the prescribed state (rho, p, v) of boundaries/inflow_profile.hpp; the
+// fluid sees them as neighbours (they are injected with the ghosts, never solved). A column
+// that crosses the face becomes fluid; a new column is started upstream whenever the last
+// one has moved one spacing in. Particles keep the ambient lattice's mass m = rho0 dx^d, so
+// a column's spacing along x is m / (rho_in(t) dx^(d-1)): the inflow's density is carried by
+// how closely the columns follow each other. Fluid particles that move out through the face
+// leave the run (the buffer holds the prescribed state there).
+//
+// Outflow: a fluid particle that crosses x_max becomes an outflow buffer particle: it stops
+// being evolved, still stands as a neighbour of the fluid behind it, and is dropped a depth
+// past the face. The whole buffer moves with the fluid at the face (the mean v_x of the
+// fluid within one support of it, updated every step), so it never blocks the stream: a
+// buffer that kept each particle's own exit velocity would stand still ahead of a wave that
+// arrives in fluid at rest and reflect it like a wall. Its pressure is set so that no
+// wave comes back in (a characteristic, non-reflecting outflow, after Thompson 1987 in
+// linearised form): the incoming Riemann invariant p - rho c v_x keeps its value of the
+// initial state at the face (p_ref, v_ref), the outgoing one leaves with the particle:
+//   p_b = p_ref + rho c (v_x - v_ref).
+// A right-running acoustic wave (dp = rho c dv) passes unchanged; a pressure that drifts
+// without a matching velocity is pulled back. Extrapolating p as well (zeroth order, as in
+// Lastiwka, Basa & Quinlan 2009's outflow zones) leaves the subsonic outflow without its
+// incoming condition: a steady stream then drifts (7 % in two transits, measured).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "boundaries/inflow_profile.hpp"
+#include "materials/eos.hpp"
+#include "materials/material_table.hpp"
+#include "sph/particles.hpp"
+
+namespace bsph {
+
+struct OpenBufferCounts {
+  std::size_t entered = 0, absorbed = 0, left = 0;  // particles
+  double mass_in = 0.0, mass_out = 0.0;             // through the inflow and the outflow faces
+};
+
+template <int D>
+class OpenBuffers {
+ public:
+  struct Config {
+    bool inflow = false, outflow = false;  // at x_min, at x_max
+    std::array<double, D> lo{}, hi{};      // the domain
+    double spacing = 0.0;                  // the lattice's dx
+    double depth = 0.0;                    // buffer depth, m
+    double eta = 2.0;                      // h = eta V^(1/d)
+    InflowSpec inflow_spec;
+    int material = 0;                      // of the inflow
+    const Eos* eos = nullptr;              // of the inflow's material
+    const MaterialTable* materials = nullptr;
+    double alpha0 = 0.0, kappa0 = 0.0;     // switch values of particles that enter
+  };
+
+  OpenBuffers(const Config& cfg, std::int64_t next_id) : cfg_(cfg), next_id_(next_id) {
+    rows_ = 1;
+    if constexpr (D == 2) {
+      rows_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround((cfg.hi[1] - cfg.lo[1]) / cfg.spacing)));
+      dy_ = (cfg.hi[1] - cfg.lo[1]) / static_cast<double>(rows_);
+    }
+    mass_ = cfg.inflow_spec.rho0 * cfg.spacing * dy_;
+  }
+
+  // At a full step (and at t = 0): moves the buffers to time t and exchanges particles with
+  // the fluid. No ghosts may be present.
+  void commit(Particles<D>& P, double t) {
+    P.resize(P.n_real);  // drop the last evaluation's buffer and ghost entries
+    if (!started_) {
+      start(P, t);
+    } else {
+      const double shift = displacement(t_, t);
+      for (double& x : columns_) x += shift;
+      for (auto& q : out_) q.x[0] += v_face_ * (t - t_);
+    }
+    t_ = t;
+    if (cfg_.inflow) exchange_inflow(P, t);
+    if (cfg_.outflow) exchange_outflow(P);
+  }
+
+  // Appends the buffer particles at time t (between commits they move on with the inflow).
+  void inject(Particles<D>& P, double t) const {
+    if (cfg_.inflow && !columns_.empty()) {
+      const InflowState s = inflow_state(cfg_.inflow_spec, t);
+      const double shift = displacement(t_, t);
+      const double n = s.rho / mass_, u = cfg_.eos->internal_energy(s.rho, s.p);
+      const double c = cfg_.eos->evaluate(s.rho, u).c, h = cfg_.eta * std::pow(1.0 / n, 1.0 / D);
+      for (double xc : columns_)
+        for (std::size_t r = 0; r < rows_; ++r) {
+          const std::size_t g = P.size();
+          P.resize(g + 1);
+          P.x[0][g] = xc + shift;
+          P.v[0][g] = s.v;
+          if constexpr (D == 2) {
+            P.x[1][g] = cfg_.lo[1] + (static_cast<double>(r) + 0.5) * dy_;
+            P.v[1][g] = 0.0;
+          }
+          set_state(P, g, mass_, u, h, n, s.rho, s.p, c, cfg_.material);
+        }
+    }
+    for (const auto& q : out_) {
+      const std::size_t g = P.size();
+      P.resize(g + 1);
+      for (int d = 0; d < D; ++d) {
+        P.x[d][g] = q.x[d] + (d == 0 ? v_face_ * (t - t_) : 0.0);
+        P.v[d][g] = q.v[d];
+      }
+      set_state(P, g, q.m, q.u, q.h, q.n, q.rho, q.p, q.c, q.material);
+    }
+  }
+
+  const OpenBufferCounts& counts() const { return counts_; }
+  std::size_t buffer_particles() const { return columns_.size() * rows_ + out_.size(); }
+
+ private:
+  struct Frozen {  // an outflow buffer particle
+    std::array<double, D> x, v;
+    double m, u, h, n, rho, p, c;
+    int material;
+  };
+
+  // Spacing of the column started at time t.
+  double column_spacing(double t) const { return mass_ / (inflow_state(cfg_.inflow_spec, t).rho * dy_); }
+
+  // Integral of v_in over [a, b] (Simpson; steps are short against the profile's time scale).
+  double displacement(double a, double b) const {
+    if (b <= a) return 0.0;
+    const auto v = [&](double t) { return inflow_state(cfg_.inflow_spec, t).v; };
+    return (b - a) / 6.0 * (v(a) + 4.0 * v(0.5 * (a + b)) + v(b));
+  }
+
+  void start(const Particles<D>& P, double t) {
+    started_ = true;
+    t_ = t;
+    if (cfg_.outflow) prefill_outflow(P);
+    if (!cfg_.inflow) return;
+    const double s = column_spacing(t), x0 = cfg_.lo[0];
+    for (double x = x0 - 0.5 * s; x > x0 - cfg_.depth; x -= s) columns_.push_back(x);
+  }
+
+  void exchange_inflow(Particles<D>& P, double t) {
+    const double x0 = cfg_.lo[0];
+    // Columns past the face become fluid (columns_ is ordered downstream first).
+    std::size_t k = 0;
+    for (; k < columns_.size() && columns_[k] >= x0; ++k) {
+      const InflowState s = inflow_state(cfg_.inflow_spec, t);
+      const double u = cfg_.eos->internal_energy(s.rho, s.p), n = s.rho / mass_;
+      for (std::size_t r = 0; r < rows_; ++r) {
+        const std::size_t i = P.add_real();
+        P.x[0][i] = columns_[k];
+        P.v[0][i] = s.v;
+        if constexpr (D == 2) {
+          P.x[1][i] = cfg_.lo[1] + (static_cast<double>(r) + 0.5) * dy_;
+          P.v[1][i] = 0.0;
+        }
+        P.m[i] = mass_;
+        P.u[i] = u;
+        P.h[i] = cfg_.eta * std::pow(1.0 / n, 1.0 / D);
+        P.n[i] = n;
+        P.rho[i] = s.rho;
+        P.omega[i] = 1.0;
+        P.dndt[i] = 0.0;
+        P.material[i] = cfg_.material;
+        P.id[i] = next_id_++;
+        if (!P.alpha.empty()) P.alpha[i] = cfg_.alpha0;
+        if (!P.kappa.empty()) P.kappa[i] = cfg_.kappa0;
+        if (!P.divv.empty()) P.divv[i] = 0.0;
+        if (!P.gradu.empty()) P.gradu[i] = 0.0;
+        ++counts_.entered;
+        counts_.mass_in += mass_;
+      }
+    }
+    columns_.erase(columns_.begin(), columns_.begin() + static_cast<std::ptrdiff_t>(k));
+    // Upstream: start columns while there is room, drop those that left the buffer.
+    const double v = inflow_state(cfg_.inflow_spec, t).v, floor = x0 - cfg_.depth;
+    if (v >= 0.0) {
+      const double s = column_spacing(t);
+      double last = columns_.empty() ? x0 + 0.5 * s : columns_.back();
+      while (last - s > floor) {
+        last -= s;
+        columns_.push_back(last);
+      }
+    }
+    while (!columns_.empty() && columns_.back() <= floor) columns_.pop_back();
+    // Fluid that moved out through the face leaves the run.
+    for (std::size_t i = P.n_real; i-- > 0;)
+      if (P.x[0][i] < x0) {
+        ++counts_.absorbed;
+        counts_.mass_out += P.m[i];
+        P.remove_real(i);
+      }
+  }
+
+  void exchange_outflow(Particles<D>& P) {
+    const double x1 = cfg_.hi[0];
+    // The fluid's velocity at the face moves the buffer, and sets its pressure.
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < P.n_real; ++i)
+      if (P.x[0][i] > x1 - 2.0 * P.h[i]) {
+        sum += P.v[0][i];
+        ++count;
+      }
+    if (count > 0) v_face_ = sum / static_cast<double>(count);
+    for (std::size_t i = P.n_real; i-- > 0;) {
+      if (P.x[0][i] < x1) continue;
+      Frozen q;
+      for (int d = 0; d < D; ++d) {
+        q.x[d] = P.x[d][i];
+        q.v[d] = P.v[d][i];
+      }
+      q.m = P.m[i], q.h = P.h[i], q.n = P.n[i], q.rho = P.rho[i], q.c = P.c[i];
+      q.material = P.material[i];
+      const Eos& eos = *(*cfg_.materials)[q.material].eos;
+      const double pb = p_ref_ + q.rho * q.c * (q.v[0] - v_ref_), ub = eos.internal_energy(q.rho, pb);
+      const bool ok = !eos.inadmissible(q.rho, ub);  // else (a strong expansion) extrapolate
+      q.p = ok ? pb : P.p[i];
+      q.u = ok ? ub : P.u[i];
+      out_.push_back(q);
+      ++counts_.left;
+      counts_.mass_out += P.m[i];
+      P.remove_real(i);
+    }
+    std::erase_if(out_, [&](const Frozen& q) { return q.x[0] > x1 + cfg_.depth; });
+    for (auto& q : out_) {
+      q.v[0] = v_face_;
+      const Eos& eos = *(*cfg_.materials)[q.material].eos;
+      const double pb = p_ref_ + q.rho * q.c * (v_face_ - v_ref_), ub = eos.internal_energy(q.rho, pb);
+      if (!eos.inadmissible(q.rho, ub)) q.p = pb, q.u = ub;
+    }
+  }
+
+  // At t = 0 the outflow buffer continues the lattice: the strip of fluid a whole number of
+  // spacings deep before the face, translated past it, in its initial state (on the lattice,
+  // n = 1 / dx^d), so the last fluid particles start with a full kernel support.
+  void prefill_outflow(const Particles<D>& P) {
+    const double dx = cfg_.spacing, shift = dx * std::ceil(cfg_.depth / dx), x1 = cfg_.hi[0];
+    const double n = 1.0 / std::pow(dx, D);
+    for (std::size_t i = 0; i < P.n_real; ++i) {
+      if (P.x[0][i] < x1 - shift) continue;
+      Frozen q;
+      for (int d = 0; d < D; ++d) {
+        q.x[d] = P.x[d][i];
+        q.v[d] = P.v[d][i];
+      }
+      q.x[0] += shift;
+      q.m = P.m[i], q.u = P.u[i], q.h = P.h[i], q.n = n, q.rho = P.m[i] * n;
+      const PressureSound ps = (*cfg_.materials)[P.material[i]].eos->evaluate(q.rho, q.u);
+      q.p = ps.p, q.c = ps.c;
+      q.material = P.material[i];
+      out_.push_back(q);
+      p_ref_ += q.p;
+      v_ref_ += q.v[0];
+    }
+    if (!out_.empty()) {
+      p_ref_ /= static_cast<double>(out_.size());
+      v_ref_ /= static_cast<double>(out_.size());
+    }
+    v_face_ = v_ref_;
+  }
+
+  void set_state(Particles<D>& P, std::size_t g, double m, double u, double h, double n, double rho, double p, double c,
+                 int material) const {
+    P.m[g] = m;
+    P.u[g] = u;
+    P.h[g] = h;
+    P.n[g] = n;
+    P.rho[g] = rho;
+    P.omega[g] = 1.0;
+    P.p[g] = p;
+    P.c[g] = c;
+    P.dndt[g] = 0.0;
+    P.material[g] = material;
+    P.id[g] = -1;
+    if (!P.alpha.empty()) P.alpha[g] = cfg_.alpha0;
+    if (!P.kappa.empty()) P.kappa[g] = cfg_.kappa0;
+    if (!P.divv.empty()) P.divv[g] = 0.0;
+    if (!P.gradu.empty()) P.gradu[g] = 0.0;
+  }
+
+  Config cfg_;
+  std::int64_t next_id_;
+  std::size_t rows_ = 1;
+  double dy_ = 1.0;
+  double mass_ = 0.0;
+  bool started_ = false;
+  double t_ = 0.0;
+  std::vector<double> columns_;  // x of each inflow column at t_, downstream first
+  std::vector<Frozen> out_;
+  double p_ref_ = 0.0, v_ref_ = 0.0;  // the outflow's reference state (initial, at the face)
+  double v_face_ = 0.0;               // the fluid's mean v_x at the outflow face
+  OpenBufferCounts counts_;
+};
+
+}  // namespace bsph

@@ -1,0 +1,145 @@
+// Open faces (boundaries/open_buffers.hpp) and the wall load (diagnostics/wall_load.hpp):
+//  - a steady uniform stream through inflow and outflow buffers stays uniform over many
+//    passes, with the particle count constant;
+//  - a step-function inflow drives the Rankine-Hugoniot shock (exact Riemann solution);
+//  - the outflow lets a weak wave leave: far less comes back than from a mirror wall;
+//  - a uniform state loads a wall with exactly (p - p0) H;
+//  - the planar base case at its coarsest resolution: t_a, f_max and I_w(2 ms) within the
+//    bounds of its convergence runs.
+// Measured values are in the comments; bounds are those + 10 % unless said otherwise.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "diagnostics/wall_load.hpp"
+#include "io/run_directory.hpp"
+#include "io/scene_parser.hpp"
+#include "support/stepper.hpp"
+#include "support/temp_dir.hpp"
+
+namespace bsph {
+namespace {
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+nlohmann::json run_case(const std::string& file, std::vector<std::string> overrides) {
+  test::TempDir dir("open");
+  overrides.push_back("output.interval=0");
+  return run_scene(parse_scene_file(test::source_path(file), overrides), {dir / "run", 0, false, false});
+}
+
+// 200 m/s through 1 m, 5 passes. Measured: density within [0.99918, 1.0006], pressure within
+// 0.12 % of 1e5, 100 particles at every step (as many enter as leave).
+TEST(OpenBoundaries, SteadyStreamStaysSteady) {
+  test::Stepper<1> st(read(test::source_path("cases/validation/steady_inflow.toml")));
+  double worst_rho = 0.0, worst_p = 0.0;
+  std::size_t nmin = 1000, nmax = 0;
+  while (st.time() < 0.025) {
+    st.step(20);
+    const auto& P = st.P();
+    nmin = std::min(nmin, P.n_real);
+    nmax = std::max(nmax, P.n_real);
+    for (std::size_t i = 0; i < P.n_real; ++i) {
+      worst_rho = std::max(worst_rho, std::abs(P.rho[i] - 1.0));
+      worst_p = std::max(worst_p, std::abs(P.p[i] / 1e5 - 1.0));
+    }
+  }
+  RecordProperty("worst_density_deviation", std::to_string(worst_rho));
+  RecordProperty("worst_pressure_deviation", std::to_string(worst_p));
+  EXPECT_LT(worst_rho, 1.0e-3);
+  EXPECT_LT(worst_p, 1.4e-3);
+  EXPECT_GE(nmin, 99u);
+  EXPECT_LE(nmax, 101u);
+}
+
+// Measured at dx 2.5e-3: L1 density 7.895e-3, pressure 2143 Pa, velocity 1.825 m/s; shock
+// position +4.75e-4 m (0.19 dx).
+TEST(OpenBoundaries, StepInflowDrivesTheRankineHugoniotShock) {
+  const auto s = run_case("cases/validation/step_inflow.toml", {});
+  ASSERT_EQ(s["status"], "completed");
+  const auto& e = s["errors"];
+  EXPECT_LT(e["L1"]["density"].get<double>(), 8.7e-3);
+  EXPECT_LT(e["L1"]["pressure"].get<double>(), 2360.0);
+  EXPECT_LT(e["L1"]["velocity"].get<double>(), 2.01);
+  EXPECT_LT(std::abs(e["metrics"]["right_shock_x_error"].get<double>()), 5.2e-4);
+  EXPECT_GT(s["open_boundaries"]["entered"].get<long>(), 0);
+}
+
+// A weak Riemann problem (p 0.11 | 0.1) whose shock leaves through x = 0.5 by t = 0.6: L1
+// pressure over [0, 0.5] against the exact solution. Measured: 2.75e-4 with the outflow,
+// 1.56e-3 with a mirror wall there, 9.6e-5 in a domain long enough that nothing returns.
+TEST(OpenBoundaries, OutflowLetsAWeakWaveLeave) {
+  const std::vector<std::string> weak{"region[0].density=0.1375", "region[0].pressure=0.11", "scene.end_time=0.6",
+                                      "reference.window=[0.0,0.5]"};
+  auto open = weak, wall = weak;
+  open.push_back("domain.boundary={x_min=\"mirror\",x_max=\"outflow\"}");
+  const double l1_open = run_case("cases/sod_1d.toml", open)["errors"]["L1"]["pressure"].get<double>();
+  const double l1_wall = run_case("cases/sod_1d.toml", wall)["errors"]["L1"]["pressure"].get<double>();
+  RecordProperty("L1_pressure_outflow", std::to_string(l1_open));
+  RecordProperty("L1_pressure_mirror", std::to_string(l1_wall));
+  EXPECT_LT(l1_open, 3.0e-4);
+  EXPECT_LT(l1_open, 0.3 * l1_wall);
+}
+
+// A uniform state at p = 3e5 in a 2D box, walls at x: the wall load is (p - p0) H exactly
+// (Shepard average of a uniform field), here with p0 = 1e5 and H = 0.12.
+TEST(WallLoad, UniformStateGivesPressureTimesHeight) {
+  const std::string scene = R"([scene]
+name = "uniform"
+dimension = 2
+end_time = 1.0
+[domain]
+min = [0.0, 0.0]
+max = [0.2, 0.12]
+boundary = { x = "mirror", y = "periodic" }
+[resolution]
+spacing = 0.005
+[[material]]
+name = "air"
+eos = "ideal_gas"
+gamma = 1.4
+[[region]]
+material = "air"
+box = { min = [0.0, 0.0], max = [0.2, 0.12] }
+density = 1.0
+pressure = 3.0e5
+)";
+  test::Stepper<2> st(scene);
+  auto& P = st.P();
+  std::array<double, 2> lo{0.0, 0.0}, hi{0.2, 0.12};
+  WallLoad<2> load(KernelType::WendlandC6, 0, 0.2, lo, hi, 0.005);
+  const double p = P.p[0];  // the lattice's pressure (uniform to round-off)
+  for (std::size_t i = 0; i < P.n_real; ++i) ASSERT_NEAR(P.p[i], p, 1e-9 * p);
+  EXPECT_NEAR(load.force(P, 1e5), (p - 1e5) * 0.12, 1e-10 * p * 0.12);
+  EXPECT_NEAR(load.length(), 0.12, 1e-15);
+}
+
+// The planar base case in 1D at 8e-3 (cases/planar/unprotected_1d.toml). Measured at dx 8e-3,
+// 4e-3, 2e-3: t_a 0.3160, 0.3166, 0.3170 ms; f_max 6.348e6, 6.478e6, 6.548e6 N/m; I_w(2 ms)
+// 1573, 1557, 1548 N s/m (paper, Table II: 0.315 ms, 5.95e6, 1495.2). Bounds: the measured
+// value at 8e-3 within a third of its distance to the 2e-3 value, or 0.5 %, whichever is more.
+TEST(PlanarBaseCase, ArrivalPeakAndImpulseAtTheWall) {
+  const auto s = run_case("cases/planar/unprotected_1d.toml", {"resolution.spacing=8e-3"});
+  ASSERT_EQ(s["status"], "completed");
+  const auto& w = s["wall_load"];
+  const double ta = w["t_a_s"].get<double>(), fmax = w["f_max_N_per_m"].get<double>();
+  const double impulse = w["impulse_2ms_Ns_per_m"].get<double>();
+  RecordProperty("t_a_s", std::to_string(ta));
+  RecordProperty("f_max", std::to_string(fmax));
+  RecordProperty("impulse_2ms", std::to_string(impulse));
+  EXPECT_NEAR(ta, 0.3160e-3, 0.005 * 0.3160e-3);
+  EXPECT_NEAR(fmax, 6.348e6, std::max(0.005 * 6.348e6, (6.548e6 - 6.348e6) / 3.0));
+  EXPECT_NEAR(impulse, 1573.0, std::max(0.005 * 1573.0, (1573.0 - 1548.0) / 3.0));
+  EXPECT_GT(s["open_boundaries"]["entered"].get<long>(), 0);
+}
+
+}  // namespace
+}  // namespace bsph
