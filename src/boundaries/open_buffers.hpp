@@ -86,15 +86,15 @@ class OpenBuffers {
 
   // Appends the buffer particles at time t (between commits they move on with the inflow).
   void inject(Particles<D>& P, double t) const {
+    std::size_t g = P.size();
+    P.resize(g + buffer_particles());  // once: every field grows together
     if (cfg_.inflow && !columns_.empty()) {
       const InflowState s = inflow_state(cfg_.inflow_spec, t);
       const double shift = displacement(t_, t);
       const double n = s.rho / mass_, u = cfg_.eos->internal_energy(s.rho, s.p);
       const double c = cfg_.eos->evaluate(s.rho, u).c, h = cfg_.eta * std::pow(1.0 / n, 1.0 / D);
       for (double xc : columns_)
-        for (std::size_t r = 0; r < rows_; ++r) {
-          const std::size_t g = P.size();
-          P.resize(g + 1);
+        for (std::size_t r = 0; r < rows_; ++r, ++g) {
           P.x[0][g] = xc + shift;
           P.v[0][g] = s.v;
           if constexpr (D == 2) {
@@ -105,13 +105,11 @@ class OpenBuffers {
         }
     }
     for (const auto& q : out_) {
-      const std::size_t g = P.size();
-      P.resize(g + 1);
       for (int d = 0; d < D; ++d) {
         P.x[d][g] = q.x[d] + (d == 0 ? v_face_ * (t - t_) : 0.0);
         P.v[d][g] = q.v[d];
       }
-      set_state(P, g, q.m, q.u, q.h, q.n, q.rho, q.p, q.c, q.material);
+      set_state(P, g++, q.m, q.u, q.h, q.n, q.rho, q.p, q.c, q.material);
     }
   }
 
