@@ -1,14 +1,14 @@
 #pragma once
 // Open faces on the x axis: an inflow buffer at x_min and an outflow buffer at x_max.
 //
-// Inflow (paper Sec. II D 1): columns of buffer particles, one particle per lattice row in
-// y, fill a layer `depth` deep outside the face. They move with the prescribed velocity
+// Inflow (paper Sec. II D 1): columns of buffer particles across the face fill a layer
+// `depth` deep outside it. They move with the prescribed velocity
 // v_in(t) and carry the prescribed state (rho, p, v) of boundaries/inflow_profile.hpp; the
 // fluid sees them as neighbours (they are injected with the ghosts, never solved). A column
 // that crosses the face becomes fluid; a new column is started upstream whenever the last
-// one has moved one spacing in. Particles keep the ambient lattice's mass m = rho0 dx^d, so
-// a column's spacing along x is m / (rho_in(t) dx^(d-1)): the inflow's density is carried by
-// how closely the columns follow each other. Fluid particles that move out through the face
+// one has moved one spacing in. Particles keep the ambient lattice's mass m = rho0 dx^d; in
+// 2D a column has H / sqrt(m / rho_in(t)) rows, so the inflow arrives with its particles about
+// equally far apart along and across the face, and its spacing along x carries the rest. Fluid particles that move out through the face
 // leave the run (the buffer holds the prescribed state there).
 //
 // Outflow: a fluid particle that crosses x_max becomes an outflow buffer particle: it stops
@@ -76,7 +76,7 @@ class OpenBuffers {
       start(P, t);
     } else {
       const double shift = displacement(t_, t);
-      for (double& x : columns_) x += shift;
+      for (auto& col : columns_) col.x += shift;
       for (auto& q : out_) q.x[0] += v_face_ * (t - t_);
     }
     t_ = t;
@@ -93,12 +93,12 @@ class OpenBuffers {
       const double shift = displacement(t_, t);
       const double n = s.rho / mass_, u = cfg_.eos->internal_energy(s.rho, s.p);
       const double c = cfg_.eos->evaluate(s.rho, u).c, h = cfg_.eta * std::pow(1.0 / n, 1.0 / D);
-      for (double xc : columns_)
-        for (std::size_t r = 0; r < rows_; ++r, ++g) {
-          P.x[0][g] = xc + shift;
+      for (const auto& col : columns_)
+        for (std::size_t r = 0; r < col.rows; ++r, ++g) {
+          P.x[0][g] = col.x + shift;
           P.v[0][g] = s.v;
           if constexpr (D == 2) {
-            P.x[1][g] = cfg_.lo[1] + (static_cast<double>(r) + 0.5) * dy_;
+            P.x[1][g] = row_y(r, col.rows);
             P.v[1][g] = 0.0;
           }
           set_state(P, g, mass_, u, h, n, s.rho, s.p, c, cfg_.material);
@@ -114,7 +114,11 @@ class OpenBuffers {
   }
 
   const OpenBufferCounts& counts() const { return counts_; }
-  std::size_t buffer_particles() const { return columns_.size() * rows_ + out_.size(); }
+  std::size_t buffer_particles() const {
+    std::size_t count = out_.size();
+    for (const auto& col : columns_) count += col.rows;
+    return count;
+  }
 
  private:
   struct Frozen {  // an outflow buffer particle
@@ -123,8 +127,28 @@ class OpenBuffers {
     int material;
   };
 
-  // Spacing of the column started at time t.
-  double column_spacing(double t) const { return mass_ / (inflow_state(cfg_.inflow_spec, t).rho * dy_); }
+  struct Column {
+    double x;          // at t_
+    std::size_t rows;  // particles across the face
+  };
+
+  // In 2D a column started at time t has as many rows as keep its particles about as far
+  // apart across the face as along it, sqrt(m / rho_in(t)): a compressed inflow stays
+  // isotropic (rows of the ambient spacing would leave the kernel about one row wide).
+  std::size_t rows_at(double t) const {
+    if constexpr (D == 1) return 1;
+    const double s = std::sqrt(mass_ / inflow_state(cfg_.inflow_spec, t).rho);
+    return std::max<std::size_t>(1, static_cast<std::size_t>(std::llround((cfg_.hi[D - 1] - cfg_.lo[D - 1]) / s)));
+  }
+  double row_y(std::size_t r, std::size_t rows) const {
+    if constexpr (D == 1) return 0.0;
+    return cfg_.lo[D - 1] + (static_cast<double>(r) + 0.5) * (cfg_.hi[D - 1] - cfg_.lo[D - 1]) / static_cast<double>(rows);
+  }
+  // Spacing along x of a column of `rows` started at time t: its particles hold mass m.
+  double column_spacing(double t, std::size_t rows) const {
+    const double dy = D == 1 ? 1.0 : (cfg_.hi[D - 1] - cfg_.lo[D - 1]) / static_cast<double>(rows);
+    return mass_ / (inflow_state(cfg_.inflow_spec, t).rho * dy);
+  }
 
   // Integral of v_in over [a, b] (Simpson; steps are short against the profile's time scale).
   double displacement(double a, double b) const {
@@ -138,23 +162,24 @@ class OpenBuffers {
     t_ = t;
     if (cfg_.outflow) prefill_outflow(P);
     if (!cfg_.inflow) return;
-    const double s = column_spacing(t), x0 = cfg_.lo[0];
-    for (double x = x0 - 0.5 * s; x > x0 - cfg_.depth; x -= s) columns_.push_back(x);
+    const std::size_t rows = rows_at(t);
+    const double s = column_spacing(t, rows), x0 = cfg_.lo[0];
+    for (double x = x0 - 0.5 * s; x > x0 - cfg_.depth; x -= s) columns_.push_back({x, rows});
   }
 
   void exchange_inflow(Particles<D>& P, double t) {
     const double x0 = cfg_.lo[0];
     // Columns past the face become fluid (columns_ is ordered downstream first).
     std::size_t k = 0;
-    for (; k < columns_.size() && columns_[k] >= x0; ++k) {
+    for (; k < columns_.size() && columns_[k].x >= x0; ++k) {
       const InflowState s = inflow_state(cfg_.inflow_spec, t);
       const double u = cfg_.eos->internal_energy(s.rho, s.p), n = s.rho / mass_;
-      for (std::size_t r = 0; r < rows_; ++r) {
+      for (std::size_t r = 0; r < columns_[k].rows; ++r) {
         const std::size_t i = P.add_real();
-        P.x[0][i] = columns_[k];
+        P.x[0][i] = columns_[k].x;
         P.v[0][i] = s.v;
         if constexpr (D == 2) {
-          P.x[1][i] = cfg_.lo[1] + (static_cast<double>(r) + 0.5) * dy_;
+          P.x[1][i] = row_y(r, columns_[k].rows);
           P.v[1][i] = 0.0;
         }
         P.m[i] = mass_;
@@ -178,14 +203,15 @@ class OpenBuffers {
     // Upstream: start columns while there is room, drop those that left the buffer.
     const double v = inflow_state(cfg_.inflow_spec, t).v, floor = x0 - cfg_.depth;
     if (v >= 0.0) {
-      const double s = column_spacing(t);
-      double last = columns_.empty() ? x0 + 0.5 * s : columns_.back();
+      const std::size_t rows = rows_at(t);
+      const double s = column_spacing(t, rows);
+      double last = columns_.empty() ? x0 + 0.5 * s : columns_.back().x;
       while (last - s > floor) {
         last -= s;
-        columns_.push_back(last);
+        columns_.push_back({last, rows});
       }
     }
-    while (!columns_.empty() && columns_.back() <= floor) columns_.pop_back();
+    while (!columns_.empty() && columns_.back().x <= floor) columns_.pop_back();
     // Fluid that moved out through the face leaves the run.
     for (std::size_t i = P.n_real; i-- > 0;)
       if (P.x[0][i] < x0) {
@@ -289,7 +315,7 @@ class OpenBuffers {
   double mass_ = 0.0;
   bool started_ = false;
   double t_ = 0.0;
-  std::vector<double> columns_;  // x of each inflow column at t_, downstream first
+  std::vector<Column> columns_;  // downstream first
   std::vector<Frozen> out_;
   double p_ref_ = 0.0, v_ref_ = 0.0;  // the outflow's reference state (initial, at the face)
   double v_face_ = 0.0;               // the fluid's mean v_x at the outflow face
