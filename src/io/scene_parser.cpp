@@ -205,11 +205,12 @@ struct Parser {
       if ((s.domain.faces[d][0] == FaceKind::Periodic) != (s.domain.faces[d][1] == FaceKind::Periodic))
         b->issue(b->has(kmin) ? kmin : kmax, "a periodic boundary needs both faces of the axis periodic");
       // Open faces: an inflow at x_min, an outflow at x_max (the buffers run along x).
-      const auto open_face = [&](int side, FaceKind k) { return s.domain.faces[d][side] == k; };
-      if (open_face(1, FaceKind::Inflow) || (d > 0 && open_face(0, FaceKind::Inflow)))
-        b->issue(b->has(kmin) ? (d > 0 ? kmin : kmax) : ax, "an inflow face can only be x_min");
-      if (open_face(0, FaceKind::Outflow) || (d > 0 && open_face(1, FaceKind::Outflow)))
-        b->issue(b->has(kmax) ? (d > 0 ? kmax : kmin) : ax, "an outflow face can only be x_max");
+      for (int side = 0; side < 2; ++side) {
+        const FaceKind k = s.domain.faces[d][side];
+        const std::string key = b->has(ax) ? ax : (side ? kmax : kmin);
+        if (k == FaceKind::Inflow && (d > 0 || side == 1)) b->issue(key, "an inflow face can only be x_min");
+        if (k == FaceKind::Outflow && (d > 0 || side == 0)) b->issue(key, "an outflow face can only be x_max");
+      }
     }
     b->finish();
     t->finish();

@@ -143,6 +143,20 @@ TEST(SceneValidation, GaugesNeedAUniqueNameAndAPointInTheDomain) {
   EXPECT_NE(missing.find("gauge[0].position"), std::string::npos) << missing;
 }
 
+TEST(SceneValidation, OpenFacesAndTheirTables) {
+  const auto wrong_face = issues_of(good, {"domain.boundary={x_min=\"mirror\",x_max=\"inflow\"}"});
+  EXPECT_NE(wrong_face.find("domain.boundary.x_max: an inflow face can only be x_min"), std::string::npos) << wrong_face;
+  const auto no_table = issues_of(good, {"domain.boundary={x_min=\"inflow\",x_max=\"mirror\"}"});
+  EXPECT_NE(no_table.find("inflow: missing; expected an [inflow] table"), std::string::npos) << no_table;
+  const auto stray = issues_of(good + "[inflow]\nmaterial = \"air\"\n");
+  EXPECT_NE(stray.find("needs domain.boundary.x_min = \"inflow\""), std::string::npos) << stray;
+  const auto wall = issues_of(good + "[wall_load]\nface = \"x_max\"\n");
+  EXPECT_NE(wall.find("wall_load.p0: missing"), std::string::npos) << wall;
+  const Scene ok = parse_scene_text(good + "[wall_load]\np0 = 0.5\nheight = 0.12\n", "good.toml");
+  EXPECT_TRUE(ok.wall_load.enabled);
+  EXPECT_DOUBLE_EQ(ok.wall_load.height, 0.12);
+}
+
 TEST(SceneValidation, OverridesAreValidatedLikeTheFile) {
   const Scene s = parse_scene_text(good, "good.toml", {"resolution.spacing=0.005", "region[0].density=2",
                                                        "kernel.type=cubic_spline", "viscosity.alpha=0.5"});
