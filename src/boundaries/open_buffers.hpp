@@ -182,19 +182,8 @@ class OpenBuffers {
           P.x[1][i] = row_y(r, columns_[k].rows);
           P.v[1][i] = 0.0;
         }
-        P.m[i] = mass_;
-        P.u[i] = u;
-        P.h[i] = cfg_.eta * std::pow(1.0 / n, 1.0 / D);
-        P.n[i] = n;
-        P.rho[i] = s.rho;
-        P.omega[i] = 1.0;
-        P.dndt[i] = 0.0;
-        P.material[i] = cfg_.material;
+        set_state(P, i, mass_, u, cfg_.eta * std::pow(1.0 / n, 1.0 / D), n, s.rho, s.p, 0.0, cfg_.material);
         P.id[i] = next_id_++;
-        if (!P.alpha.empty()) P.alpha[i] = cfg_.alpha0;
-        if (!P.kappa.empty()) P.kappa[i] = cfg_.kappa0;
-        if (!P.divv.empty()) P.divv[i] = 0.0;
-        if (!P.gradu.empty()) P.gradu[i] = 0.0;
         ++counts_.entered;
         counts_.mass_in += mass_;
       }

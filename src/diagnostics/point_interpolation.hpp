@@ -34,4 +34,12 @@ double interpolate_at(const Particles<D>& P, const std::vector<double>& q, const
   return den > 0.0 ? num / den : NAN;
 }
 
+// The same with the kernel chosen at run time (gauges, wall load).
+template <int D>
+double interpolate_at(KernelType kernel, const Particles<D>& P, const std::vector<double>& q,
+                      const std::array<double, D>& x, const std::vector<std::uint32_t>* candidates = nullptr) {
+  return kernel == KernelType::CubicSpline ? interpolate_at<CubicSpline<D>, D>(P, q, x, candidates)
+                                           : interpolate_at<WendlandC6<D>, D>(P, q, x, candidates);
+}
+
 }  // namespace bsph

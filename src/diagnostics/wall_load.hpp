@@ -50,11 +50,7 @@ class WallLoad {
     for (std::size_t j = 0; j < P.size(); ++j)
       if (std::abs(P.x[axis_][j] - wall_) < 2.0 * P.h[j]) candidates_.push_back(static_cast<std::uint32_t>(j));
     double f = 0.0;
-    for (const auto& x : points_) {
-      const double p = kernel_ == KernelType::CubicSpline ? interpolate_at<CubicSpline<D>, D>(P, P.p, x, &candidates_)
-                                                          : interpolate_at<WendlandC6<D>, D>(P, P.p, x, &candidates_);
-      f += (p - p0) * weight_;
-    }
+    for (const auto& x : points_) f += (interpolate_at<D>(kernel_, P, P.p, x, &candidates_) - p0) * weight_;
     return f;
   }
 

@@ -95,8 +95,7 @@ class GaugeRecorder final : public RunObserver<D> {
     times_.push_back(t);
     p_.resize(gauges_.size());
     for (std::size_t g = 0; g < gauges_.size(); ++g)
-      p_[g].push_back(kernel_ == KernelType::CubicSpline ? interpolate_at<CubicSpline<D>, D>(P, P.p, points_[g])
-                                                         : interpolate_at<WendlandC6<D>, D>(P, P.p, points_[g]));
+      p_[g].push_back(interpolate_at<D>(kernel_, P, P.p, points_[g]));
   }
 
   std::vector<GaugeSpec> gauges_;

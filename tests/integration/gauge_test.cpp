@@ -4,27 +4,19 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <string>
 
-#include "io/run_directory.hpp"
-#include "io/scene_parser.hpp"
-#include "support/temp_dir.hpp"
+#include "support/scene_run.hpp"
 
 namespace bsph {
 namespace {
 
-std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read_text;
 
 TEST(Gauges, TimeTheShockAndHoldTheStateAtTheWalls) {
   test::TempDir dir("gauges");
-  const std::string text = read(test::source_path("cases/sod_1d.toml")) +
+  const std::string text = read_text(test::source_path("cases/sod_1d.toml")) +
                            "\n[[gauge]]\nname = \"G\"\nposition = [0.2]\n"
                            "[[gauge]]\nname = \"right_wall\"\nposition = [0.5]\n"
                            "[[gauge]]\nname = \"left_wall\"\nposition = [-0.5]\n";
@@ -51,7 +43,7 @@ TEST(Gauges, TimeTheShockAndHoldTheStateAtTheWalls) {
   EXPECT_NEAR(g["right_wall"]["peak_pressure_Pa"].get<double>(), 0.1, 1e-4);
   EXPECT_NEAR(g["left_wall"]["peak_pressure_Pa"].get<double>(), 1.0, 1e-3);
 
-  const std::string csv = read(dir / "run" / "gauges.csv");
+  const std::string csv = read_text((dir / "run" / "gauges.csv").string());
   std::istringstream lines(csv);
   std::string header, line;
   std::getline(lines, header);

@@ -11,19 +11,12 @@
 #include <map>
 #include <string>
 
-#include "io/run_directory.hpp"
-#include "io/scene_parser.hpp"
-#include "support/temp_dir.hpp"
+#include "support/scene_run.hpp"
 
 namespace bsph {
 namespace {
 
-nlohmann::json run_case(const std::string& file, std::vector<std::string> overrides) {
-  test::TempDir dir("interface");
-  overrides.push_back("output.interval=0");
-  const Scene scene = parse_scene_file(test::source_path("cases/" + file), overrides);
-  return run_scene(scene, {dir / "run", 0, false, false});
-}
+using test::run_case;
 
 struct Tube {
   std::string file;
@@ -37,7 +30,7 @@ class TwoMaterialTube : public testing::TestWithParam<Tube> {};
 
 TEST_P(TwoMaterialTube, MatchesTheExactRiemannSolution) {
   const Tube& c = GetParam();
-  const auto s = run_case(c.file, {"resolution.spacing=" + std::to_string(c.spacing)});
+  const auto s = run_case("cases/" + c.file, {"resolution.spacing=" + std::to_string(c.spacing)});
   ASSERT_EQ(s["status"], "completed");
   EXPECT_GT(s["positivity"]["min_density"]["value"].get<double>(), 0.0);
   EXPECT_GT(s["positivity"]["min_pressure"]["value"].get<double>(), 0.0);
@@ -69,8 +62,8 @@ INSTANTIATE_TEST_SUITE_P(
 // Measured (seed 1 of bench/interface_convergence.sh): max |p/p0 - 1| 0.389 with the correction,
 // 0.736 without; L1 pressure 0.0279 and 0.0347.
 TEST(ContactAdvection, CorrectionBoundsThePressureBlip) {
-  const auto on = run_case("validation/contact_advection.toml", {});
-  const auto off = run_case("validation/contact_advection.toml", {"multimass.enabled=false"});
+  const auto on = run_case("cases/validation/contact_advection.toml", {});
+  const auto off = run_case("cases/validation/contact_advection.toml", {"multimass.enabled=false"});
   ASSERT_EQ(on["status"], "completed");
   ASSERT_EQ(off["status"], "completed");
   const double blip_on = on["errors"]["metrics"]["max_pressure_deviation_relative"].get<double>();
@@ -94,8 +87,8 @@ TEST(SembianFoamTube, FoamDelaysTheArrivalAtTheWall) {
   const std::vector<std::string> coarse{"resolution.spacing=5.5076923e-4", "scene.end_time=3.5e-4"};
   auto no_foam = coarse;
   no_foam.insert(no_foam.end(), {"region[2].material=air", "region[2].density=1.17"});
-  const auto air = run_case("validation/sembian_foam_tube.toml", no_foam);
-  const auto foam = run_case("validation/sembian_foam_tube.toml", coarse);
+  const auto air = run_case("cases/validation/sembian_foam_tube.toml", no_foam);
+  const auto foam = run_case("cases/validation/sembian_foam_tube.toml", coarse);
   ASSERT_EQ(air["status"], "completed");
   ASSERT_EQ(foam["status"], "completed");
   auto arrival = [](const nlohmann::json& s, const char* g) { return s["gauges"][g]["arrival_time_s"].get<double>(); };

@@ -11,35 +11,21 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "diagnostics/wall_load.hpp"
-#include "io/run_directory.hpp"
-#include "io/scene_parser.hpp"
+#include "support/scene_run.hpp"
 #include "support/stepper.hpp"
-#include "support/temp_dir.hpp"
 
 namespace bsph {
 namespace {
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-nlohmann::json run_case(const std::string& file, std::vector<std::string> overrides) {
-  test::TempDir dir("open");
-  overrides.push_back("output.interval=0");
-  return run_scene(parse_scene_file(test::source_path(file), overrides), {dir / "run", 0, false, false});
-}
+using test::read_text;
+using test::run_case;
 
 // 200 m/s through 1 m, 5 passes. Measured: density within [0.99918, 1.0006], pressure within
 // 0.12 % of 1e5, 100 particles at every step (as many enter as leave).
 TEST(OpenBoundaries, SteadyStreamStaysSteady) {
-  test::Stepper<1> st(read(test::source_path("cases/validation/steady_inflow.toml")));
+  test::Stepper<1> st(read_text(test::source_path("cases/validation/steady_inflow.toml")));
   double worst_rho = 0.0, worst_p = 0.0;
   std::size_t nmin = 1000, nmax = 0;
   while (st.time() < 0.025) {
