@@ -4,4 +4,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
-ctest --test-dir build --output-on-failure -j "$(nproc)" -LE long
+# One test at a time: each test already runs OpenMP on every core, and two OpenMP processes
+# sharing 2 cores spin against each other (a CI run measured 16 s -> 464 s for one test).
+ctest --test-dir build --output-on-failure -j 1 -LE long
