@@ -48,9 +48,13 @@ void print_run_report(const nlohmann::json& s, const std::filesystem::path& out)
       if (value.is_number()) fmt::print("    {:<40}{:.4e}\n", name, value.get<double>());
   }
   const auto& c = s["conservation"];
-  fmt::print("  conservation drift: mass {:.2e}, momentum {:.2e}, energy {:.2e}\n",
-             c["mass"]["relative_drift"].get<double>(), c["momentum"]["relative_drift"].get<double>(),
-             c["energy"]["relative_drift"].get<double>());
+  if (s.contains("open_boundaries"))  // an open system: only the mass balance is a check
+    fmt::print("  mass balance (M - M0 - in + out) / M0: {:.2e}; momentum and energy cross the open faces\n",
+               s["open_boundaries"]["mass_balance_relative"].get<double>());
+  else
+    fmt::print("  conservation drift: mass {:.2e}, momentum {:.2e}, energy {:.2e}\n",
+               c["mass"]["relative_drift"].get<double>(), c["momentum"]["relative_drift"].get<double>(),
+               c["energy"]["relative_drift"].get<double>());
   fmt::print("  output: {} ({} snapshots; open it in ParaView)\n", (out / "particles.pvd").string(),
              s["snapshots"].get<long>());
   fmt::print("          {}, {}\n", (out / "summary.json").string(), (out / "scene.resolved.toml").string());

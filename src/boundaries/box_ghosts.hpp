@@ -48,11 +48,21 @@ class BoxGhosts {
   std::size_t count() const { return source_.size(); }
   const std::vector<std::uint32_t>& sources() const { return source_; }
 
+  // mask[k] = 1 for the entries k of P that are images across the mirror face (axis, side),
+  // their periodic copies included (the pairs through which that wall pushes the fluid).
+  void mark_images_across(int axis, int side, const Particles<D>& P, std::vector<std::uint8_t>& mask) const {
+    mask.assign(P.size(), 0);
+    const auto face = static_cast<std::int8_t>(2 * axis + side);
+    for (std::size_t k = 0; k < mirror_face_.size(); ++k)
+      if (mirror_face_[k] == face) mask[P.n_real + k] = 1;
+  }
+
  private:
-  void add_ghost(Particles<D>& P, std::size_t from, int axis, double xnew, bool flip);
+  void add_ghost(Particles<D>& P, std::size_t from, int axis, double xnew, bool flip, std::int8_t face = -1);
 
   BoxDomain<D> box_;
-  std::vector<std::uint32_t> source_;  // real particle each ghost images
+  std::vector<std::uint32_t> source_;      // real particle each ghost images
+  std::vector<std::int8_t> mirror_face_;   // 2 axis + side of the mirror it is an image across, or -1
 };
 
 template <int D>
@@ -83,7 +93,7 @@ typename BoxGhosts<D>::ConfineReport BoxGhosts<D>::confine(Particles<D>& P) cons
 }
 
 template <int D>
-void BoxGhosts<D>::add_ghost(Particles<D>& P, std::size_t from, int axis, double xnew, bool flip) {
+void BoxGhosts<D>::add_ghost(Particles<D>& P, std::size_t from, int axis, double xnew, bool flip, std::int8_t face) {
   const std::size_t g = P.size();
   P.resize(g + 1);
   for (int d = 0; d < D; ++d) {
@@ -98,6 +108,8 @@ void BoxGhosts<D>::add_ghost(Particles<D>& P, std::size_t from, int axis, double
   P.material[g] = P.material[from];
   P.id[g] = P.id[from];
   source_.push_back(from < P.n_real ? static_cast<std::uint32_t>(from) : source_[from - P.n_real]);  // a buffer's is itself
+  // A periodic copy of a wall image is still pushed by that wall.
+  mirror_face_.push_back(face >= 0 || from < P.n_real ? face : mirror_face_[from - P.n_real]);
 }
 
 template <int D>
@@ -105,8 +117,12 @@ template <class Inject>
 void BoxGhosts<D>::build(Particles<D>& P, double width, Inject&& inject) {
   P.resize(P.n_real);
   source_.clear();
+  mirror_face_.clear();
   inject(P);
-  for (std::size_t g = P.n_real; g < P.size(); ++g) source_.push_back(static_cast<std::uint32_t>(g));  // their own source
+  for (std::size_t g = P.n_real; g < P.size(); ++g) {  // buffer particles are their own source
+    source_.push_back(static_cast<std::uint32_t>(g));
+    mirror_face_.push_back(-1);
+  }
   for (int d = 0; d < D; ++d) {
     const double lo = box_.lo[d], hi = box_.hi[d], L = hi - lo;
     const std::size_t existing = P.size();  // reals and the ghosts of earlier axes
@@ -127,8 +143,8 @@ void BoxGhosts<D>::build(Particles<D>& P, double width, Inject&& inject) {
                                " m): mirror walls need at least that");
     for (std::size_t i = 0; i < existing; ++i) {
       const double x = P.x[d][i];
-      if (box_.face[d][0] == FaceKind::Mirror && x - lo < width) add_ghost(P, i, d, 2.0 * lo - x, true);
-      if (box_.face[d][1] == FaceKind::Mirror && hi - x < width) add_ghost(P, i, d, 2.0 * hi - x, true);
+      if (box_.face[d][0] == FaceKind::Mirror && x - lo < width) add_ghost(P, i, d, 2.0 * lo - x, true, static_cast<std::int8_t>(2 * d));
+      if (box_.face[d][1] == FaceKind::Mirror && hi - x < width) add_ghost(P, i, d, 2.0 * hi - x, true, static_cast<std::int8_t>(2 * d + 1));
     }
   }
 }

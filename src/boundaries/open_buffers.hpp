@@ -40,7 +40,7 @@ namespace bsph {
 
 struct OpenBufferCounts {
   std::size_t entered = 0, absorbed = 0, left = 0;  // particles
-  double mass_in = 0.0, mass_out = 0.0;             // through the inflow and the outflow faces
+  double mass_in = 0.0, mass_out = 0.0;             // into the fluid; out of it (either face)
 };
 
 template <int D>

@@ -111,9 +111,9 @@ json run_d(const Scene& scene, const RunOptions& opt) {
   std::unique_ptr<WallLoadRecorder<D>> wall_load;
   if (scene.wall_load.enabled) {
     const auto& w = scene.wall_load;
-    const double at = w.side ? sim->box.hi[w.axis] : sim->box.lo[w.axis];
-    wall_load = std::make_unique<WallLoadRecorder<D>>(WallLoad<D>(scene.kernel.type, w.axis, at, sim->box.lo, sim->box.hi, scene.spacing),
-                                                 w.p0, D == 1 ? w.height : 1.0);
+    double length = 1.0;
+    if constexpr (D == 2) length = sim->box.hi[1 - w.axis] - sim->box.lo[1 - w.axis];
+    wall_load = std::make_unique<WallLoadRecorder<D>>(*sim->wall, w.p0, length, D == 1 ? w.height : 1.0);
     driver.add_observer(wall_load.get());
   }
 
@@ -186,9 +186,14 @@ json run_d(const Scene& scene, const RunOptions& opt) {
   }
   if (sim->open) {
     const auto& c = sim->open->counts();
+    // The fluid's mass changes only by what crosses the faces, so this balance is the open
+    // system's conservation check (the drifts above include the fluxes).
+    const double balance = (t1.mass - recorder.initial.mass - (c.mass_in - c.mass_out)) / recorder.initial.mass;
     summary["open_boundaries"] = {{"entered", c.entered}, {"absorbed_at_inflow", c.absorbed}, {"left_at_outflow", c.left},
                                   {"mass_in", c.mass_in}, {"mass_out", c.mass_out},
-                                  {"note", "mass, momentum and energy cross the open faces: conservation drifts include the fluxes"}};
+                                  {"mass_balance_relative", balance},
+                                  {"note", "mass, momentum and energy cross the open faces: conservation drifts include the fluxes; "
+                                           "mass_balance_relative = (M - M0 - (mass_in - mass_out)) / M0"}};
   }
   if (!gauges.empty()) {  // also after a failure: the histories up to it are kept
     write_file_atomic(opt.out / "gauges.csv", gauges.csv());

@@ -1,22 +1,25 @@
 #pragma once
-// Records the wall load at t = 0 and after every step: f_w(t) (diagnostics/wall_load.hpp)
-// and the impulse I_w(t) = integral of f_w dt (trapezoidal rule over the steps), written as
-// wall_load.csv; summary.json gets the measures of the paper's Tables II-III:
+// Records the wall load at t = 0 and after every step: f_w(t), the load on the wall less the
+// ambient's p0 times its area (diagnostics/wall_force_probe.hpp), and the impulse I_w(t),
+// the sum over steps of dt f_w(t + dt/2): with the midpoint-rule integrator that is exactly
+// the momentum the wall has taken from the fluid. Both go to wall_load.csv; summary.json gets
+// the measures of the paper's Tables II-III:
 //   t_a      time of arrival: the first time f_w reaches 10 % of its peak (as the gauges)
 //   f_max    the peak force, and when
 //   f_I      the first jump: the largest force before f_w first falls 5 % below its running
 //            maximum after t_a (a foam's transmitted shock before the main load; equal to
 //            f_max when the first rise is the peak)
-//   I_w      at 2 ms (the paper's time), when the run reaches it, and at the end.
-// In 1D the force is (p - p0) times `height` (default 1 m), so a 1D run can stand for a 2D
-// one of that height.
+//   I_w      at 2 ms (the paper's time), when the run reaches it, and at the end
+//   f_end    the load at the end.
+// In 1D the load is per unit area, times `height` (default 1 m), so a 1D run can stand for a
+// 2D one of that height.
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "diagnostics/wall_load.hpp"
+#include "diagnostics/wall_force_probe.hpp"
 #include "sim/run_observer.hpp"
 
 namespace bsph {
@@ -24,10 +27,12 @@ namespace bsph {
 template <int D>
 class WallLoadRecorder final : public RunObserver<D> {
  public:
-  WallLoadRecorder(WallLoad<D> load, double p0, double scale) : load_(std::move(load)), p0_(p0), scale_(scale) {}
+  // length: the wall's extent (2D; 1 in 1D), for the summary; scale: the 1D height (1 in 2D).
+  WallLoadRecorder(const WallForceProbe& probe, double p0, double length, double scale)
+      : probe_(probe), p0_(p0), length_(length), scale_(scale) {}
 
-  void on_start(const Particles<D>& P, const StepInfo& info) override { sample(P, info.time); }
-  void on_step(const Particles<D>& P, const StepInfo& info) override { sample(P, info.time); }
+  void on_start(const Particles<D>&, const StepInfo& info) override { sample(info.time); }
+  void on_step(const Particles<D>&, const StepInfo& info) override { sample(info.time); }
 
   std::string csv() const {
     std::string out = "time_s,force_N_per_m,impulse_Ns_per_m\n";
@@ -40,7 +45,8 @@ class WallLoadRecorder final : public RunObserver<D> {
   }
 
   nlohmann::json summary() const {
-    nlohmann::json j{{"p0_Pa", p0_}, {"length_m", load_.length() * (D == 1 ? scale_ : 1.0)}};
+    nlohmann::json j{{"p0_Pa", p0_}, {"length_m", length_ * scale_},
+                    {"method", "momentum exchanged with the wall's mirror images (pressure and viscosity pair forces)"}};
     if (t_.empty()) return j;
     std::size_t peak = 0;
     for (std::size_t k = 1; k < f_.size(); ++k)
@@ -48,6 +54,7 @@ class WallLoadRecorder final : public RunObserver<D> {
     j["f_max_N_per_m"] = f_[peak];
     j["t_max_s"] = t_[peak];
     j["impulse_end_Ns_per_m"] = I_.back();
+    j["f_end_N_per_m"] = f_.back();
     j["t_a_s"] = nullptr;
     j["f_first_jump_N_per_m"] = nullptr;
     j["impulse_2ms_Ns_per_m"] = nullptr;
@@ -75,15 +82,17 @@ class WallLoadRecorder final : public RunObserver<D> {
   }
 
  private:
-  void sample(const Particles<D>& P, double t) {
-    const double f = scale_ * load_.force(P, p0_);
-    I_.push_back(t_.empty() ? 0.0 : I_.back() + 0.5 * (f + f_.back()) * (t - t_.back()));
+  double force(const WallForceProbe::Load& load) const { return scale_ * load.above(p0_); }
+
+  void sample(double t) {
+    const double f = force(probe_.at_full);
+    I_.push_back(t_.empty() ? 0.0 : I_.back() + force(probe_.at_half) * (t - t_.back()));
     t_.push_back(t);
     f_.push_back(f);
   }
 
-  WallLoad<D> load_;
-  double p0_, scale_;
+  const WallForceProbe& probe_;
+  double p0_, length_, scale_;
   std::vector<double> t_, f_, I_;
 };
 

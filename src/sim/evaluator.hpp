@@ -10,6 +10,7 @@
 #include "boundaries/box_ghosts.hpp"
 #include "boundaries/open_buffers.hpp"
 #include "diagnostics/particle_fault.hpp"
+#include "diagnostics/wall_force_probe.hpp"
 #include "materials/material_table.hpp"
 #include "physics/conductivity_switch.hpp"
 #include "physics/multimass_correction.hpp"
@@ -33,6 +34,9 @@ class Evaluator {
   virtual ~Evaluator() = default;
   // Open faces (inflow/outflow buffers), owned by the simulation; only scenes that have them.
   void attach(OpenBuffers<D>* open) { open_ = open; }
+  // The wall whose load is measured (diagnostics/wall_force_probe.hpp); only scenes with a
+  // [wall_load] pay for the split of the pair sums it needs.
+  void attach(WallForceProbe* wall) { wall_ = wall; }
   // Recomputes f (and the solved fields of P) at the current state. ctx.elapsed (time since
   // the last evaluation) predicts h; ctx.may_reorder allows re-sorting the particles by cell
   // (only when no integrator state is live); switches update at half steps.
@@ -40,6 +44,7 @@ class Evaluator {
 
  protected:
   OpenBuffers<D>* open_ = nullptr;
+  WallForceProbe* wall_ = nullptr;
 };
 
 struct EvaluatorConfig {

@@ -72,7 +72,15 @@ class EvaluatorImpl final : public Evaluator<D> {
     if (f.dudt.size() != P.n_real || (with_mass && f.dmdt.size() != P.n_real)) f.resize(P.n_real, with_mass);
     std::apply([&](auto&... t) { (prepare(t, ctx, P), ...); }, terms_);
     wide_.build(P, grid_, K::support, WideNeighbours::choose_cap(P, rep.density.h_max));
-    PairLoop<D, K, Terms...>::run(P, grid_, cache_, wide_, f.a, f.dudt, f.dmdt, terms_);
+    PairSplit split;
+    if (auto* w = this->wall_) {
+      ghosts_.mark_images_across(w->axis, w->side, P, wall_mask_);
+      wall_a_.resize(P.n_real);
+      wall_unit_.resize(P.n_real);
+      split = {wall_mask_.data(), w->axis, wall_a_.data(), wall_unit_.data()};
+    }
+    PairLoop<D, K, Terms...>::run(P, grid_, cache_, wide_, f.a, f.dudt, f.dmdt, terms_, split);
+    if (auto* w = this->wall_) (ctx.stage == Stage::Half ? w->at_half : w->at_full) = w->load(P.m, wall_a_, wall_unit_, P.n_real);
     std::apply([&](auto&... t) { (complete(t, ctx, P), ...); }, terms_);
     return rep;
   }
@@ -141,6 +149,8 @@ class EvaluatorImpl final : public Evaluator<D> {
   PairCache cache_;
   WideNeighbours wide_;
   std::vector<std::uint32_t> order_;
+  std::vector<std::uint8_t> wall_mask_;
+  std::vector<double> wall_a_, wall_unit_;
   mutable std::vector<std::uint8_t> bad_;
   long full_evaluations_ = 0;
 };

@@ -85,6 +85,14 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene) {
                                      oc.outflow ? "outflow at x_max, " : "", oc.depth));
   }
 
+  // The measured wall: its load comes out of the pair sums (diagnostics/wall_force_probe.hpp).
+  if (scene.wall_load.enabled) {
+    sim->wall = std::make_unique<WallForceProbe>();
+    sim->wall->axis = scene.wall_load.axis;
+    sim->wall->side = scene.wall_load.side;
+    sim->evaluator->attach(sim->wall.get());
+  }
+
   sim->driver.end_time = scene.info.end_time;
   sim->driver.output_interval = scene.output.interval;
   sim->driver.max_steps = scene.time.max_steps;

@@ -19,6 +19,7 @@ struct Simulation {
   BoxDomain<D> box;
   Particles<D> particles;
   std::unique_ptr<OpenBuffers<D>> open;  // inflow/outflow buffers, when a face is open
+  std::unique_ptr<WallForceProbe> wall;  // the measured wall, when the scene has [wall_load]
   std::unique_ptr<Evaluator<D>> evaluator;
   DriverConfig driver;
   std::vector<LatticeNote> lattice;

@@ -95,6 +95,18 @@ void fill_pair_cache(const Particles<D>& P, PairCache& c) {
   }
 }
 
+// Optionally, the part of each real particle's dv/dt along `axis` that comes from the
+// entries j with mask[j] = 1 (a wall's mirror images: the force that wall exerts,
+// diagnostics/wall_force_probe.hpp), and what the pressure term of Eq. (3) alone would give
+// there at unit pressure (the wall's area as the particles see it). Off (mask null) in
+// scenes that do not measure it.
+struct PairSplit {
+  const std::uint8_t* mask = nullptr;
+  int axis = 0;
+  double* a = nullptr;         // per real particle
+  double* unit_p_a = nullptr;  // per real particle
+};
+
 template <class T>
 concept TermWithLocal = requires { typename T::Local; };
 
@@ -150,7 +162,7 @@ struct PairLoop {
 
   static void run(Particles<D>& P, const CellGrid<D>& grid, const PairCache& cache, const WideNeighbours& wide,
                   std::array<std::vector<double>, D>& a, std::vector<double>& dudt, std::vector<double>& dmdt,
-                  const std::tuple<Terms...>& terms) {
+                  const std::tuple<Terms...>& terms, const PairSplit& split = {}) {
     const double* __restrict ih = cache.ih.data();
     const double* __restrict gn = cache.gn.data();
     const double* __restrict hh = P.h.data();
@@ -180,6 +192,8 @@ struct PairLoop {
       const double gn_i = gn[i];
       const double reach_i2 = (K::support * s.h) * (K::support * s.h);
       Accum<D> acc;
+      double split_a = 0.0, split_unit = 0.0;
+      const double unit_i = 1.0 / (s.n * s.n * Q.omega[i]);  // V^2 / Omega at p = 1
       std::tuple<typename detail::LocalOf<Terms>::type...> locals{};
       auto visit = [&](std::uint32_t j, const Vec<D>& dx, double r2) {
         if (j == i || r2 == 0.0) return;
@@ -197,9 +211,15 @@ struct PairLoop {
         pr.gi = gn_i * K::df_over_q(pr.r * s.ih);
         pr.gj = gn[j] * K::df_over_q(pr.r * ih[j]);
         pr.gbar = 0.5 * (pr.gi + pr.gj);
+        const double a_before = acc.a[split.axis];
         [&]<std::size_t... I>(std::index_sequence<I...>) {
           (detail::term_pair(std::get<I>(terms), s, pr, view, acc, std::get<I>(locals)), ...);
         }(all);
+        if (split.mask && split.mask[j]) {
+          split_a += acc.a[split.axis] - a_before;
+          const double unit_j = 1.0 / (view.n[j] * view.n[j] * Q.omega[j]);
+          split_unit -= s.inv_m * (unit_j * pr.gj + unit_i * pr.gi) * dx[split.axis];
+        }
       };
       grid.for_each_within(xi, K::support * std::max(s.h, wide.h_cap()), visit);
       wide.for_each(i, [&](std::uint32_t j) {
@@ -217,6 +237,10 @@ struct PairLoop {
       for (int d = 0; d < D; ++d) a[d][i] = acc.a[d];
       dudt[i] = acc.dudt;
       if constexpr (with_mass) dmdt[i] = acc.dmdt;
+      if (split.mask) {
+        split.a[i] = split_a;
+        split.unit_p_a[i] = split_unit;
+      }
       P.dndt[i] = acc.vgradw / Q.omega[i];
     }
   }

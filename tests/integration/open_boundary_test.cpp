@@ -1,18 +1,17 @@
-// Open faces (boundaries/open_buffers.hpp) and the wall load (diagnostics/wall_load.hpp):
+// Open faces (boundaries/open_buffers.hpp) and the wall load (diagnostics/wall_force_probe.hpp):
 //  - a steady uniform stream through inflow and outflow buffers stays uniform over many
 //    passes, with the particle count constant;
 //  - a step-function inflow drives the Rankine-Hugoniot shock (exact Riemann solution);
 //  - the outflow lets a weak wave leave: far less comes back than from a mirror wall;
 //  - a uniform state loads a wall with exactly (p - p0) H;
 //  - the planar base case at its coarsest resolution: t_a, f_max and I_w(2 ms) within the
-//    bounds of its convergence runs.
+//    bounds of its convergence runs; the 2D scene agrees with the 1D one.
 // Measured values are in the comments; bounds are those + 10 % unless said otherwise.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "diagnostics/wall_load.hpp"
 #include "support/scene_run.hpp"
 #include "support/stepper.hpp"
 
@@ -57,6 +56,8 @@ TEST(OpenBoundaries, StepInflowDrivesTheRankineHugoniotShock) {
   EXPECT_LT(e["L1"]["velocity"].get<double>(), 2.01);
   EXPECT_LT(std::abs(e["metrics"]["right_shock_x_error"].get<double>()), 5.2e-4);
   EXPECT_GT(s["open_boundaries"]["entered"].get<long>(), 0);
+  // The fluid's mass changes only by what crosses the faces.
+  EXPECT_LT(std::abs(s["open_boundaries"]["mass_balance_relative"].get<double>()), 1e-12);
 }
 
 // A weak Riemann problem (p 0.11 | 0.1) whose shock leaves through x = 0.5 by t = 0.6: L1
@@ -75,8 +76,10 @@ TEST(OpenBoundaries, OutflowLetsAWeakWaveLeave) {
   EXPECT_LT(l1_open, 0.3 * l1_wall);
 }
 
-// A uniform state at p = 3e5 in a 2D box, walls at x: the wall load is (p - p0) H exactly
-// (Shepard average of a uniform field), here with p0 = 1e5 and H = 0.12.
+// A uniform state at rest at p = 3e5 in a 2D box, walls at x: the load above p0 is exactly
+// (p - p0) A, A the wall's area as the particles see it, which differs from H by the
+// lattice's quadrature of the pressure integral (measured A / H - 1: -2.525e-4 Wendland C6,
+// +4.27e-5 cubic spline at dx 0.005).
 TEST(WallLoad, UniformStateGivesPressureTimesHeight) {
   const std::string scene = R"([scene]
 name = "uniform"
@@ -97,21 +100,42 @@ material = "air"
 box = { min = [0.0, 0.0], max = [0.2, 0.12] }
 density = 1.0
 pressure = 3.0e5
+[wall_load]
+face = "x_max"
+p0 = 1.0e5
 )";
-  test::Stepper<2> st(scene);
-  auto& P = st.P();
-  std::array<double, 2> lo{0.0, 0.0}, hi{0.2, 0.12};
-  WallLoad<2> load(KernelType::WendlandC6, 0, 0.2, lo, hi, 0.005);
-  const double p = P.p[0];  // the lattice's pressure (uniform to round-off)
-  for (std::size_t i = 0; i < P.n_real; ++i) ASSERT_NEAR(P.p[i], p, 1e-9 * p);
-  EXPECT_NEAR(load.force(P, 1e5), (p - 1e5) * 0.12, 1e-10 * p * 0.12);
-  EXPECT_NEAR(load.length(), 0.12, 1e-15);
+  for (const char* kernel : {"wendland_c6", "cubic_spline"}) {
+    test::Stepper<2> st(scene, {std::string("kernel.type=\"") + kernel + "\""});
+    auto& P = st.P();
+    const double p = P.p[0];  // the lattice's pressure (uniform to round-off)
+    for (std::size_t i = 0; i < P.n_real; ++i) ASSERT_NEAR(P.p[i], p, 1e-9 * p);
+    const auto& load = st.sim().wall->at_full;
+    RecordProperty(kernel, std::to_string(load.area / 0.12 - 1.0));
+    EXPECT_NEAR(load.above(1e5), (p - 1e5) * load.area, 1e-12 * p * 0.12) << kernel;
+    EXPECT_NEAR(load.area, 0.12, 5e-4 * 0.12) << kernel;  // twice the Wendland quadrature error
+  }
+}
+
+// A Mach 9.4 shock reflecting from the wall (cases/stability/mach9_reflection.toml): once the
+// reflected shock has left, the load is the Rankine-Hugoniot reflected pressure. Measured
+// (load / (p_r - p0) - 1 at the end): -1.4e-4, -3.8e-5, +5.8e-4 at dx 2e-3, 1e-3, 5e-4 (the
+// bound, 1e-3, holds at all three); the peak at the reflection overshoots by 6.0-7.2 %
+// (start-up). The pressure sampled at the wall instead was 3.8 % high at every dx.
+TEST(WallLoad, ReflectedShockGivesTheRankineHugoniotPressure) {
+  const auto s = run_case("cases/stability/mach9_reflection.toml",
+                          {"resolution.spacing=2e-3", "wall_load.face=\"x_max\"", "wall_load.p0=1e5"});
+  ASSERT_EQ(s["status"], "completed");
+  const double pr = s["errors"]["metrics"]["reflected_pressure_exact"].get<double>();
+  const auto& w = s["wall_load"];
+  RecordProperty("f_max_ratio", std::to_string(w["f_max_N_per_m"].get<double>() / (pr - 1e5)));
+  EXPECT_NEAR(w["f_end_N_per_m"].get<double>(), pr - 1e5, 1e-3 * (pr - 1e5));
 }
 
 // The planar base case in 1D at 8e-3 (cases/planar/unprotected_1d.toml). Measured at dx 8e-3,
-// 4e-3, 2e-3: t_a 0.3160, 0.3166, 0.3170 ms; f_max 6.348e6, 6.478e6, 6.548e6 N/m; I_w(2 ms)
-// 1573, 1557, 1548 N s/m (paper, Table II: 0.315 ms, 5.95e6, 1495.2). Bounds: the measured
-// value at 8e-3 within a third of its distance to the 2e-3 value, or 0.5 %, whichever is more.
+// 4e-3, 2e-3, 1e-3: t_a 0.3146, 0.3160, 0.3167, 0.3170 ms; f_max 6.016e6, 6.158e6, 6.228e6,
+// 6.265e6 N/m; I_w(2 ms) 1521.3, 1502.8, 1492.5, 1487.0 N s/m (paper, Table II: 0.315 ms,
+// 5.95e6, 1495.2). Bounds: the measured value at 8e-3 within a third of its distance to the
+// 2e-3 value, or 0.5 %, whichever is more.
 TEST(PlanarBaseCase, ArrivalPeakAndImpulseAtTheWall) {
   const auto s = run_case("cases/planar/unprotected_1d.toml", {"resolution.spacing=8e-3"});
   ASSERT_EQ(s["status"], "completed");
@@ -121,10 +145,32 @@ TEST(PlanarBaseCase, ArrivalPeakAndImpulseAtTheWall) {
   RecordProperty("t_a_s", std::to_string(ta));
   RecordProperty("f_max", std::to_string(fmax));
   RecordProperty("impulse_2ms", std::to_string(impulse));
-  EXPECT_NEAR(ta, 0.3160e-3, 0.005 * 0.3160e-3);
-  EXPECT_NEAR(fmax, 6.348e6, std::max(0.005 * 6.348e6, (6.548e6 - 6.348e6) / 3.0));
-  EXPECT_NEAR(impulse, 1573.0, std::max(0.005 * 1573.0, (1573.0 - 1548.0) / 3.0));
+  EXPECT_NEAR(ta, 0.3146e-3, 0.005 * 0.3146e-3);
+  EXPECT_NEAR(fmax, 6.016e6, std::max(0.005 * 6.016e6, (6.228e6 - 6.016e6) / 3.0));
+  EXPECT_NEAR(impulse, 1521.3, std::max(0.005 * 1521.3, (1521.3 - 1492.5) / 3.0));
   EXPECT_GT(s["open_boundaries"]["entered"].get<long>(), 0);
+}
+
+// The base case is one-dimensional: the 2D scene (15 rows, periodic in y) must give the 1D
+// scene's wall load at the same spacing. Measured (2D / 1D - 1) at dx 8e-3: t_a -0.47 %,
+// I_w(2 ms) +0.027 %, f_max -5.7 %; at 4e-3 (12-row strip): -0.20 %, +0.014 %, -3.7 % (the
+// 2D peak is smoother and the gap closes with dx, docs/validation.md). Bounds: those at 8e-3
+// with a margin of about a tenth (I_w: 0.1 %). Before the inflow columns were made isotropic
+// the 2D arrival was 8 % early and the impulse 8 % high: this test catches that.
+TEST(PlanarBaseCase, TwoDimensionalRunAgreesWithTheOneDimensional) {
+  const auto s1 = run_case("cases/planar/unprotected_1d.toml", {"resolution.spacing=8e-3"});
+  const auto s2 = run_case("cases/planar/unprotected.toml", {"resolution.spacing=8e-3"});
+  ASSERT_EQ(s1["status"], "completed");
+  ASSERT_EQ(s2["status"], "completed");
+  auto gap = [&](const char* key) {
+    const double a = s1["wall_load"][key].get<double>(), b = s2["wall_load"][key].get<double>();
+    RecordProperty(key, std::to_string(b / a - 1.0));
+    return b / a - 1.0;
+  };
+  EXPECT_NEAR(gap("t_a_s"), -0.0047, 0.0005);
+  EXPECT_LT(std::abs(gap("impulse_2ms_Ns_per_m")), 0.001);
+  EXPECT_NEAR(gap("f_max_N_per_m"), -0.057, 0.006);
+  EXPECT_LT(std::abs(s2["open_boundaries"]["mass_balance_relative"].get<double>()), 1e-12);
 }
 
 }  // namespace

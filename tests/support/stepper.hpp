@@ -29,6 +29,7 @@ class Stepper {
   }
 
   Particles<D>& P() { return sim_->particles; }
+  Simulation<D>& sim() { return *sim_; }
   const Derivatives<D>& derivatives() const { return f_; }
   double time() const { return t_; }
 
