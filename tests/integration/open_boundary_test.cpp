@@ -3,7 +3,8 @@
 //    passes, with the particle count constant;
 //  - a step-function inflow drives the Rankine-Hugoniot shock (exact Riemann solution);
 //  - the outflow lets a weak wave leave: far less comes back than from a mirror wall;
-//  - a uniform state loads a wall with exactly (p - p0) H;
+//  - a uniform state loads a wall with exactly (p - p0) A; behind a reflected shock the load
+//    is the Rankine-Hugoniot reflected pressure;
 //  - the planar base case at its coarsest resolution: t_a, f_max and I_w(2 ms) within the
 //    bounds of its convergence runs; the 2D scene agrees with the 1D one.
 // Measured values are in the comments; bounds are those + 10 % unless said otherwise.
