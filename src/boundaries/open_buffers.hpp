@@ -59,13 +59,15 @@ class OpenBuffers {
     double alpha0 = 0.0, kappa0 = 0.0;     // switch values of particles that enter
   };
 
+  // Inflow particles carry the mass of the ambient lattice's, rho0 dx dy (dy: the lattice's
+  // spacing across the face, as the initial conditions fit it to the height).
   OpenBuffers(const Config& cfg, std::int64_t next_id) : cfg_(cfg), next_id_(next_id) {
-    rows_ = 1;
+    double dy = 1.0;
     if constexpr (D == 2) {
-      rows_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround((cfg.hi[1] - cfg.lo[1]) / cfg.spacing)));
-      dy_ = (cfg.hi[1] - cfg.lo[1]) / static_cast<double>(rows_);
+      const double H = cfg.hi[1] - cfg.lo[1];
+      dy = H / static_cast<double>(std::max<long long>(1, std::llround(H / cfg.spacing)));
     }
-    mass_ = cfg.inflow_spec.rho0 * cfg.spacing * dy_;
+    mass_ = cfg.inflow_spec.rho0 * cfg.spacing * dy;
   }
 
   // At a full step (and at t = 0): moves the buffers to time t and exchanges particles with
@@ -170,10 +172,10 @@ class OpenBuffers {
   void exchange_inflow(Particles<D>& P, double t) {
     const double x0 = cfg_.lo[0];
     // Columns past the face become fluid (columns_ is ordered downstream first).
+    const InflowState s = inflow_state(cfg_.inflow_spec, t);
+    const double u = cfg_.eos->internal_energy(s.rho, s.p), n = s.rho / mass_;
     std::size_t k = 0;
     for (; k < columns_.size() && columns_[k].x >= x0; ++k) {
-      const InflowState s = inflow_state(cfg_.inflow_spec, t);
-      const double u = cfg_.eos->internal_energy(s.rho, s.p), n = s.rho / mass_;
       for (std::size_t r = 0; r < columns_[k].rows; ++r) {
         const std::size_t i = P.add_real();
         P.x[0][i] = columns_[k].x;
@@ -190,8 +192,8 @@ class OpenBuffers {
     }
     columns_.erase(columns_.begin(), columns_.begin() + static_cast<std::ptrdiff_t>(k));
     // Upstream: start columns while there is room, drop those that left the buffer.
-    const double v = inflow_state(cfg_.inflow_spec, t).v, floor = x0 - cfg_.depth;
-    if (v >= 0.0) {
+    const double floor = x0 - cfg_.depth;
+    if (s.v >= 0.0) {
       const std::size_t rows = rows_at(t);
       const double s = column_spacing(t, rows);
       double last = columns_.empty() ? x0 + 0.5 * s : columns_.back().x;
@@ -230,11 +232,8 @@ class OpenBuffers {
       }
       q.m = P.m[i], q.h = P.h[i], q.n = P.n[i], q.rho = P.rho[i], q.c = P.c[i];
       q.material = P.material[i];
-      const Eos& eos = *(*cfg_.materials)[q.material].eos;
-      const double pb = p_ref_ + q.rho * q.c * (q.v[0] - v_ref_), ub = eos.internal_energy(q.rho, pb);
-      const bool ok = !eos.inadmissible(q.rho, ub);  // else (a strong expansion) extrapolate
-      q.p = ok ? pb : P.p[i];
-      q.u = ok ? ub : P.u[i];
+      q.p = P.p[i], q.u = P.u[i];  // kept if the characteristic state is inadmissible
+      set_characteristic_pressure(q, q.v[0]);
       out_.push_back(q);
       ++counts_.left;
       counts_.mass_out += P.m[i];
@@ -243,10 +242,16 @@ class OpenBuffers {
     std::erase_if(out_, [&](const Frozen& q) { return q.x[0] > x1 + cfg_.depth; });
     for (auto& q : out_) {
       q.v[0] = v_face_;
-      const Eos& eos = *(*cfg_.materials)[q.material].eos;
-      const double pb = p_ref_ + q.rho * q.c * (v_face_ - v_ref_), ub = eos.internal_energy(q.rho, pb);
-      if (!eos.inadmissible(q.rho, ub)) q.p = pb, q.u = ub;
+      set_characteristic_pressure(q, v_face_);
     }
+  }
+
+  // p_b = p_ref + rho c (v_x - v_ref), where the EOS admits it (not in a strong expansion:
+  // there q keeps its state).
+  void set_characteristic_pressure(Frozen& q, double vx) const {
+    const Eos& eos = *(*cfg_.materials)[q.material].eos;
+    const double pb = p_ref_ + q.rho * q.c * (vx - v_ref_), ub = eos.internal_energy(q.rho, pb);
+    if (!eos.inadmissible(q.rho, ub)) q.p = pb, q.u = ub;
   }
 
   // At t = 0 the outflow buffer continues the lattice: the strip of fluid a whole number of
@@ -299,8 +304,6 @@ class OpenBuffers {
 
   Config cfg_;
   std::int64_t next_id_;
-  std::size_t rows_ = 1;
-  double dy_ = 1.0;
   double mass_ = 0.0;
   bool started_ = false;
   double t_ = 0.0;

@@ -8,7 +8,6 @@
 // so the same state gives the same bits.
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <vector>
 
 #include "sph/kernel.hpp"
@@ -17,12 +16,10 @@
 namespace bsph {
 
 template <class K, int D>
-double interpolate_at(const Particles<D>& P, const std::vector<double>& q, const std::array<double, D>& x,
-                      const std::vector<std::uint32_t>* candidates = nullptr) {
-  const std::size_t n = candidates ? candidates->size() : std::min(P.size(), q.size());
+double interpolate_at(const Particles<D>& P, const std::vector<double>& q, const std::array<double, D>& x) {
+  const std::size_t n = std::min(P.size(), q.size());
   double num = 0.0, den = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t j = candidates ? (*candidates)[k] : k;
+  for (std::size_t j = 0; j < n; ++j) {
     double r2 = 0.0;
     for (int d = 0; d < D; ++d) r2 += (x[d] - P.x[d][j]) * (x[d] - P.x[d][j]);
     const double h = P.h[j];
@@ -34,12 +31,12 @@ double interpolate_at(const Particles<D>& P, const std::vector<double>& q, const
   return den > 0.0 ? num / den : NAN;
 }
 
-// The same with the kernel chosen at run time (gauges, wall load).
+// The same with the kernel chosen at run time (the gauges).
 template <int D>
 double interpolate_at(KernelType kernel, const Particles<D>& P, const std::vector<double>& q,
-                      const std::array<double, D>& x, const std::vector<std::uint32_t>* candidates = nullptr) {
-  return kernel == KernelType::CubicSpline ? interpolate_at<CubicSpline<D>, D>(P, q, x, candidates)
-                                           : interpolate_at<WendlandC6<D>, D>(P, q, x, candidates);
+                      const std::array<double, D>& x) {
+  return kernel == KernelType::CubicSpline ? interpolate_at<CubicSpline<D>, D>(P, q, x)
+                                           : interpolate_at<WendlandC6<D>, D>(P, q, x);
 }
 
 }  // namespace bsph

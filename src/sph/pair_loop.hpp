@@ -193,7 +193,7 @@ struct PairLoop {
       const double reach_i2 = (K::support * s.h) * (K::support * s.h);
       Accum<D> acc;
       double split_a = 0.0, split_unit = 0.0;
-      const double unit_i = 1.0 / (s.n * s.n * Q.omega[i]);  // V^2 / Omega at p = 1
+      const double unit_i = split.mask ? 1.0 / (s.n * s.n * Q.omega[i]) : 0.0;  // V^2 / Omega at p = 1
       std::tuple<typename detail::LocalOf<Terms>::type...> locals{};
       auto visit = [&](std::uint32_t j, const Vec<D>& dx, double r2) {
         if (j == i || r2 == 0.0) return;
