@@ -32,6 +32,15 @@ if(BLASTSPH_NATIVE)
 endif()
 
 add_subdirectory(src)
+add_subdirectory(geometry)
+# The solver runs the geometry tool for scenes with [obstacles] (io/obstacle_loader): build
+# it along, and tell the solver where this build put it.
+if(TARGET blastsph-geometry)
+  add_dependencies(blastsph blastsph-geometry)
+  target_compile_definitions(blastsph_io PRIVATE BLASTSPH_GEOMETRY_TOOL="$<TARGET_FILE:blastsph-geometry>")
+else()
+  target_compile_definitions(blastsph_io PRIVATE BLASTSPH_GEOMETRY_TOOL="blastsph-geometry")
+endif()
 
 if(BLASTSPH_TESTS)
   enable_testing()

@@ -11,20 +11,26 @@ add_library(blastsph_core STATIC
 target_include_directories(blastsph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(blastsph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt)
 
+# Checked TOML access with file:line issues, shared with the geometry tool (geometry/).
+add_library(blastsph_toml STATIC io/toml_reader.cpp)
+target_include_directories(blastsph_toml PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(blastsph_toml PUBLIC tomlplusplus::tomlplusplus fmt::fmt)
+
 # Scene files, writers and the run directory (VTK, toml++, JSON live here, not in the core).
 add_library(blastsph_io STATIC
   io/atomic_file.cpp
+  io/obstacle_loader.cpp
   io/progress_reporter.cpp
   io/run_directory.cpp
   io/scene_parser.cpp
   io/scene_writer.cpp
   io/snapshot_fields.cpp
   io/study.cpp
-  io/toml_reader.cpp
   io/vtk_series_writer.cpp
+  io/wall_file_reader.cpp
 )
 target_link_libraries(blastsph_io
-  PUBLIC blastsph_core tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
+  PUBLIC blastsph_core blastsph_toml nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
   PRIVATE VTK::IOXML VTK::CommonDataModel VTK::CommonCore)
 target_compile_definitions(blastsph_io PUBLIC BLASTSPH_VERSION="${PROJECT_VERSION}"
                                               BLASTSPH_PARAVIEW_DIR="${PROJECT_SOURCE_DIR}/paraview")

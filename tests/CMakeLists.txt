@@ -14,14 +14,15 @@ blastsph_test(sph_tests sph/kernel_test.cpp sph/neighbour_search_test.cpp sph/de
 blastsph_test(physics_tests physics/conservation_test.cpp physics/switch_test.cpp
               physics/multimass_test.cpp)
 blastsph_test(materials_tests materials/eos_test.cpp)
+blastsph_test(boundaries_tests boundaries/skew_gradient_walls_test.cpp)
 blastsph_test(diagnostics_tests diagnostics/riemann_exact_test.cpp diagnostics/sedov_exact_test.cpp)
 blastsph_test(io_tests io/scene_validation_test.cpp io/cli_test.cpp)
 blastsph_test(integration_tests integration/sod_test.cpp integration/determinism_test.cpp integration/guard_test.cpp
               integration/stability_test.cpp integration/interface_test.cpp
-              integration/gauge_test.cpp integration/open_boundary_test.cpp)
+              integration/gauge_test.cpp integration/open_boundary_test.cpp integration/trap_test.cpp)
 add_dependencies(integration_tests blastsph)
 
-foreach(t sph_tests physics_tests materials_tests diagnostics_tests io_tests integration_tests)
+foreach(t sph_tests physics_tests materials_tests boundaries_tests diagnostics_tests io_tests integration_tests)
   target_compile_definitions(${t} PRIVATE BLASTSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                           BLASTSPH_BINARY="$<TARGET_FILE:blastsph>")
 endforeach()
@@ -39,3 +40,4 @@ add_test(NAME paraview_reads_vtp
          COMMAND ${PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/read_back.py ${readback_dir} 250 3
                  velocity density pressure material id)
 set_tests_properties(paraview_reads_vtp PROPERTIES FIXTURES_REQUIRED readback TIMEOUT 120)
+add_subdirectory(geometry)

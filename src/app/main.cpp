@@ -11,6 +11,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "io/obstacle_loader.hpp"
 #include "io/run_directory.hpp"
 #include "io/scene_parser.hpp"
 #include "io/study.hpp"
@@ -176,7 +177,19 @@ int main(int argc, char** argv) {
     const auto mats = bsph::build_materials(scene);
     std::vector<bsph::LatticeNote> notes;
     if (scene.info.dimension == 1) particles = bsph::build_particles<1>(scene, mats, &notes).n_real;
-    if (scene.info.dimension == 2) particles = bsph::build_particles<2>(scene, mats, &notes).n_real;
+    if (scene.info.dimension == 2) {
+      std::optional<bsph::WallGeometry> obstacles;
+      try {
+        if (scene.obstacles.enabled) {
+          const bsph::ScratchDir scratch;
+          obstacles = bsph::load_obstacles(scene, scratch.path);
+        }
+      } catch (const bsph::SceneError& e) {
+        print_scene_error(e);
+        return exit_bad_input;
+      }
+      particles = bsph::build_particles<2>(scene, mats, &notes, obstacles ? &*obstacles : nullptr).n_real;
+    }
     fmt::print("{}: scene \"{}\" is valid: {}D, {} particles, end time {:g} s\n", scene_path, scene.info.name,
                scene.info.dimension, particles, scene.info.end_time);
     return 0;
@@ -193,6 +206,12 @@ int main(int argc, char** argv) {
   try {
     const auto summary = bsph::run_scene(scene, opt);
     print_run_report(summary, out);
+  } catch (const bsph::SceneError& e) {  // the obstacles' geometry, checked before anything is written
+    print_scene_error(e);
+    return exit_bad_input;
+  } catch (const bsph::OutputDirError& e) {
+    fmt::print(stderr, "blastsph: {}\n", e.what());
+    return exit_bad_input;
   } catch (const bsph::UnstableRun& e) {
     fmt::print(stderr, "blastsph: the run went unstable: {}\n", e.failure.fault.detail);
     fmt::print(stderr, "blastsph: earlier snapshots are intact in {}; the failing state is in {} (field \"fault\")\n",

@@ -166,6 +166,10 @@ void BoxGhosts<D>::refresh_state(Particles<D>& P) const {
     if (has_alpha) P.alpha[g] = P.alpha[s];
     if (has_kappa) P.kappa[g] = P.kappa[s];
     if (has_divv) P.divv[g] = P.divv[s];
+    // A real's image took its velocity when it was made; a neighbour-only particle (an
+    // obstacle's wall particle) gets its velocity only after the density stage.
+    if (s >= n0)
+      for (int d = 0; d < D; ++d) P.v[d][g] = (mirror_face_[k] >= 0 && mirror_face_[k] / 2 == d) ? -P.v[d][s] : P.v[d][s];
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <regex>
@@ -12,7 +13,10 @@
 #include <sys/resource.h>
 
 #include "io/atomic_file.hpp"
+#include "diagnostics/material_escape.hpp"
+#include "diagnostics/obstacle_penetration.hpp"
 #include "io/gauge_recorder.hpp"
+#include "io/obstacle_loader.hpp"
 #include "io/progress_reporter.hpp"
 #include "io/run_recorder.hpp"
 #include "io/scene_writer.hpp"
@@ -29,7 +33,7 @@ namespace {
 
 // The files a run writes; --overwrite removes only these, never anything else in DIR.
 bool is_run_file(const std::string& name) {
-  static const std::regex pattern(R"((particles(_\d+)?\.(pvd|vtp)|summary\.json|scene\.resolved\.toml|failure\.vtp|reference\.csv|gauges\.csv|wall_load\.csv)(\.tmp\.\d+)?)");
+  static const std::regex pattern(R"((particles(_\d+)?\.(pvd|vtp)|summary\.json|scene\.resolved\.toml|failure\.vtp|reference\.csv|gauges\.csv|wall_load\.csv|escape\.csv)(\.tmp\.\d+)?)");
   return std::regex_match(name, pattern);
 }
 
@@ -87,10 +91,10 @@ std::string describe_fault(const Simulation<D>& sim, const RunFailure& f) {
 }
 
 template <int D>
-json run_d(const Scene& scene, const RunOptions& opt) {
+json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstacles) {
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_seconds();
-  auto sim = assemble<D>(scene);
+  auto sim = assemble<D>(scene, obstacles);
   for (const auto& note : sim->lattice) {
     std::string sp;
     for (double s : note.spacing) sp += fmt::format("{}{:.6g}", sp.empty() ? "" : " x ", s);
@@ -115,6 +119,19 @@ json run_d(const Scene& scene, const RunOptions& opt) {
     if constexpr (D == 2) length = sim->box.hi[1 - w.axis] - sim->box.lo[1 - w.axis];
     wall_load = std::make_unique<WallLoadRecorder<D>>(*sim->wall, w.p0, length, D == 1 ? w.height : 1.0);
     driver.add_observer(wall_load.get());
+  }
+
+  std::unique_ptr<ObstaclePenetration<D>> penetration;
+  if (obstacles) {
+    penetration = std::make_unique<ObstaclePenetration<D>>(*obstacles);
+    driver.add_observer(penetration.get());
+  }
+  std::unique_ptr<MaterialEscape<D>> escape;
+  if (scene.escape.enabled) {
+    std::int32_t mat = 0;
+    while (sim->materials[mat].name != scene.escape.material) ++mat;
+    escape = std::make_unique<MaterialEscape<D>>(mat, scene.escape.x);
+    driver.add_observer(escape.get());
   }
 
   json summary;
@@ -180,6 +197,24 @@ json run_d(const Scene& scene, const RunOptions& opt) {
       if (!e->profile_csv.empty()) write_file_atomic(opt.out / "reference.csv", e->profile_csv);
     }
   }
+  if (penetration) {
+    json o = {{"obstacles", obstacles->obstacles.size()},
+              {"wall_particles", sim->obstacles->surface_count()},
+              {"virtual_particles", sim->obstacles->size() - sim->obstacles->surface_count()},
+              {"geometry", "geometry/walls.vtp"},
+              {"dry_wall_particles_last", info.eval ? info.eval->dry_walls : 0},
+              {"particles_inside_max", penetration->most},
+              {"particle_steps_inside", penetration->particle_steps}};
+    if (penetration->seen)
+      o["first_inside"] = {{"time", penetration->first_time}, {"particle_id", penetration->first_id},
+                           {"x", {penetration->first_x[0], penetration->first_x[1]}}};
+    summary["obstacles"] = o;
+  }
+  if (escape) {
+    write_file_atomic(opt.out / "escape.csv", escape->csv());
+    summary["escape"] = {{"material", scene.escape.material}, {"x", scene.escape.x}, {"particles", escape->initial()},
+                         {"fraction_end", escape->last()}, {"fraction_max", escape->peak()}, {"history", "escape.csv"}};
+  }
   if (wall_load) {  // also after a failure, up to it
     write_file_atomic(opt.out / "wall_load.csv", wall_load->csv());
     summary["wall_load"] = wall_load->summary();
@@ -223,6 +258,7 @@ json run_d(const Scene& scene, const RunOptions& opt) {
   return summary;
 }
 
+
 }  // namespace
 
 void check_output_dir(const fs::path& out, bool overwrite) {
@@ -241,13 +277,27 @@ void check_output_dir(const fs::path& out, bool overwrite) {
 json run_scene(const Scene& scene, const RunOptions& opt) {
   check_output_dir(opt.out, opt.overwrite);
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  // Obstacles first, in a scratch directory: bad geometry leaves no half-made run behind.
+  std::optional<WallGeometry> obstacles;
+  if (scene.obstacles.enabled) {
+    const ScratchDir scratch;
+    obstacles = load_obstacles(scene, scratch.path);
+    fs::create_directories(opt.out);
+    const fs::path dest = opt.out / "geometry";
+    if (fs::exists(dest) && !fs::exists(dest / "walls.txt"))
+      throw OutputDirError(fmt::format("{} exists and is not a run's geometry (no walls.txt); move it or choose another --out",
+                                       dest.string()));
+    fs::remove_all(dest);
+    fs::copy(scratch.path, dest, fs::copy_options::recursive);
+    obstacles->source = (dest / "walls.txt").string();
+  }
   fs::create_directories(opt.out);
   for (const auto& e : fs::directory_iterator(opt.out))
     if (is_run_file(e.path().filename().string())) fs::remove(e.path());
   write_file_atomic(opt.out / "scene.resolved.toml", resolved_scene_toml(scene));
   switch (scene.info.dimension) {
-    case 1: return run_d<1>(scene, opt);
-    case 2: return run_d<2>(scene, opt);
+    case 1: return run_d<1>(scene, opt, nullptr);
+    case 2: return run_d<2>(scene, opt, obstacles ? &*obstacles : nullptr);
   }
   throw std::logic_error("unsupported dimension");
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -484,6 +485,60 @@ struct Parser {
     t->finish();
   }
 
+  // [obstacles]: rigid obstacles made by blastsph-geometry (docs/geometry.md).
+  void obstacles_table(TableReader& root) {
+    auto t = root.table("obstacles");
+    if (!t) return;
+    ObstaclesSpec& o = s.obstacles;
+    o.enabled = true;
+    o.line = static_cast<int>(t->source().begin.line);
+    if (D != 2) t->issue("geometry", "obstacles need a planar scene (scene.dimension = 2)");
+    const auto dir = std::filesystem::path(s.source).parent_path();
+    auto resolve = [&](const std::string& key) -> std::string {
+      auto v = t->string(key);
+      if (!v) return {};
+      std::filesystem::path path = *v;
+      if (path.is_relative()) path = dir / path;
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(path, ec)) {
+        t->issue(key, fmt::format("expected a readable file (paths are relative to the scene file); {} does not exist",
+                                  path.string()));
+        return {};
+      }
+      return std::filesystem::absolute(path).lexically_normal().string();
+    };
+    o.geometry = resolve("geometry");
+    o.walls = resolve("walls");
+    if (t->has("geometry") == t->has("walls"))
+      t->issue("geometry", "give exactly one of geometry (a blastsph-geometry input, run at this scene's spacing) "
+                           "or walls (a wall-particle file made beforehand)");
+    o.no_slip = t->string("slip", {"free", "no"}).value_or("free") == "no";
+    o.skew = t->number_or("skew", o.skew, Bound::positive());
+    o.corrected = t->string("gradient", {"corrected", "as_printed"}).value_or("corrected") == "corrected";
+    o.layers = static_cast<int>(t->integer_or("layers", static_cast<long>(std::ceil(2.0 * s.kernel.eta)), {1.0, 50.0, false, false}));
+    if (t->has("walls") && t->has("layers")) t->issue("layers", "only with geometry (a walls file has its layers)");
+    // The tool masks the cells of the shared lattice that obstacles cover.
+    for (std::size_t r = 0; r < s.regions.size(); ++r)
+      if (s.regions[r].spacing)
+        t->issue("geometry", fmt::format("region {} has a spacing of its own; with obstacles every region uses the "
+                                         "scene's shared lattice (resolution.spacing)", r));
+    t->finish();
+  }
+
+  // [escape]: how much of a material has passed x (the foam that left the trap).
+  void escape_table(TableReader& root) {
+    auto t = root.table("escape");
+    if (!t) return;
+    std::vector<std::string> names;
+    for (const auto& m : s.materials) names.push_back(m.name);
+    s.escape.enabled = true;
+    s.escape.material = t->required_string("material", names).value_or("");
+    s.escape.x = t->required_number("x", Bound::any()).value_or(0.0);
+    if (!s.domain.min.empty() && (s.escape.x <= s.domain.min[0] || s.escape.x >= s.domain.max[0]))
+      t->issue("x", fmt::format("expected a position inside the domain ({} .. {} m)", s.domain.min[0], s.domain.max[0]));
+    t->finish();
+  }
+
   // [[gauge]]: named points where the pressure is recorded every step (gauges.csv).
   void gauges(TableReader& root) {
     for (auto& t : root.tables("gauge")) {
@@ -711,6 +766,8 @@ Scene parse_table(toml::table& doc, const std::string& source, const std::vector
     p.gauges(root);
     p.inflow_table(root);
     p.wall_load_table(root);
+    p.obstacles_table(root);
+    p.escape_table(root);
     p.output_table(root);
     p.reference_table(root);
     root.finish();

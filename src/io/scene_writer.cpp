@@ -137,6 +137,18 @@ std::string resolved_scene_toml(const Scene& s) {
     if (s.info.dimension == 1) t.insert("height", w.height);
     root.insert("wall_load", std::move(t));
   }
+  if (s.obstacles.enabled) {
+    const auto& o = s.obstacles;
+    toml::table t{{"slip", o.no_slip ? "no" : "free"}, {"skew", o.skew}, {"gradient", o.corrected ? "corrected" : "as_printed"}};
+    if (!o.geometry.empty()) {
+      t.insert("geometry", o.geometry);
+      t.insert("layers", o.layers);
+    } else {
+      t.insert("walls", o.walls);
+    }
+    root.insert("obstacles", std::move(t));
+  }
+  if (s.escape.enabled) root.insert("escape", toml::table{{"material", s.escape.material}, {"x", s.escape.x}});
   toml::array fields;
   for (const auto& f : s.output.fields) fields.push_back(f);
   root.insert("output", toml::table{{"interval", s.output.interval}, {"fields", std::move(fields)}});

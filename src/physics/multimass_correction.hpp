@@ -35,6 +35,7 @@ struct MultimassCorrection {
 
   template <int D>
   void pair(const SelfData<D>& s, const PairData<D>& pr, const FieldView<D>& f, Accum<D>& acc) const {
+    if (f.solid && f.solid[pr.j]) return;  // an obstacle's wall particle has no mass to trade
     const double mj = f.m[pr.j];
     const double dm = s.m - mj;
     if (dm == 0.0 || pr.vdx >= 0.0) return;  // equal masses, or receding (Eq. 24)

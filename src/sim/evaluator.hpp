@@ -9,6 +9,7 @@
 
 #include "boundaries/box_ghosts.hpp"
 #include "boundaries/open_buffers.hpp"
+#include "boundaries/skew_gradient_walls.hpp"
 #include "diagnostics/particle_fault.hpp"
 #include "diagnostics/wall_force_probe.hpp"
 #include "materials/material_table.hpp"
@@ -25,6 +26,7 @@ struct EvalReport {
   DensityHStats density;
   std::size_t ghosts = 0;
   std::size_t reflected = 0;  // particles that crossed a mirror wall and were bounced back
+  std::size_t dry_walls = 0;  // obstacle wall particles with no fluid within reach
   std::optional<ParticleFault> fault;
 };
 
@@ -37,6 +39,9 @@ class Evaluator {
   // The wall whose load is measured (diagnostics/wall_force_probe.hpp); only scenes with a
   // [wall_load] pay for the split of the pair sums it needs.
   void attach(WallForceProbe* wall) { wall_ = wall; }
+  // Rigid obstacles (sgWBT, Eqs. 28-31), owned by the simulation; planar scenes with an
+  // [obstacles] table only.
+  void attach(SkewGradientWalls<D>* walls) { walls_ = walls; }
   // Recomputes f (and the solved fields of P) at the current state. ctx.elapsed (time since
   // the last evaluation) predicts h; ctx.may_reorder allows re-sorting the particles by cell
   // (only when no integrator state is live); switches update at half steps.
@@ -45,6 +50,7 @@ class Evaluator {
  protected:
   OpenBuffers<D>* open_ = nullptr;
   WallForceProbe* wall_ = nullptr;
+  SkewGradientWalls<D>* walls_ = nullptr;
 };
 
 struct EvaluatorConfig {

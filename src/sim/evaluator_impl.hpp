@@ -2,6 +2,7 @@
 // The evaluator for one combination of dimension, kernel and pair terms.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include <fmt/format.h>
@@ -45,14 +46,27 @@ class EvaluatorImpl final : public Evaluator<D> {
     const double skin = 1.0 + cfg_.density.search_skin;
     double width = K::support * hmax * skin;
     for (int attempt = 0;; ++attempt) {
-      ghosts_.build(P, width, [&](Particles<D>& Q) {
-        if (open) open->inject(Q, ctx.time);
-      });
+      try {
+        ghosts_.build(P, width, [&](Particles<D>& Q) {
+          if (open) open->inject(Q, ctx.time);
+          if constexpr (D == 2)
+            if (this->walls_) this->walls_->inject(Q);
+        });
+      } catch (const std::runtime_error& e) {
+        // A smoothing length grown past what the box can image: a particle whose neighbours
+        // moved away (a rarefaction leaving a mirror wall in a narrow strip, or a particle
+        // that went through an obstacle's layers). Stop cleanly at the widest one.
+        P.resize(P.n_real);
+        const auto widest = std::max_element(P.h.begin(), P.h.begin() + P.n_real) - P.h.begin();
+        rep.fault = ParticleFault{static_cast<std::size_t>(widest), "smoothing length", e.what(), {}};
+        return rep;
+      }
+      classify(P);
       // Cells of a third of the typical sweep (h_cap of the last evaluation): wide particles
       // search more cells, everyone else no more than it needs.
       const double sweep = wide_.h_cap() > 0.0 ? std::min(width, K::support * wide_.h_cap() * skin) : width;
       grid_.build(P.x, P.size(), sweep / 3.0);
-      rep.density = solver_.solve(P, grid_);
+      rep.density = solver_.solve(P, grid_, nu_.empty() ? nullptr : nu_.data());
       if (K::support * rep.density.h_max <= width || attempt == 4) break;
       width = K::support * rep.density.h_max * skin;
     }
@@ -65,6 +79,13 @@ class EvaluatorImpl final : public Evaluator<D> {
                                 {}};
 
     if (auto fault = apply_eos(P)) rep.fault = fault;
+    if constexpr (D == 2)
+      if (auto* walls = this->walls_) {
+        ghosts_.refresh_state(P);  // the walls average the fluid's images too
+        walls->template update<K>(P, grid_, fluid_.data());
+        rep.dry_walls = walls->dry();
+        weigh(P);
+      }
     ghosts_.refresh_state(P);
 
     fill_pair_cache<K, D>(P, cache_);
@@ -79,7 +100,8 @@ class EvaluatorImpl final : public Evaluator<D> {
       wall_unit_.resize(P.n_real);
       split = {wall_mask_.data(), w->axis, wall_a_.data(), wall_unit_.data()};
     }
-    PairLoop<D, K, Terms...>::run(P, grid_, cache_, wide_, f.a, f.dudt, f.dmdt, terms_, split);
+    const NeighbourWeights weights = nu_.empty() ? NeighbourWeights{} : NeighbourWeights{nu_.data(), solid_.data()};
+    PairLoop<D, K, Terms...>::run(P, grid_, cache_, wide_, f.a, f.dudt, f.dmdt, terms_, split, weights);
     if (auto* w = this->wall_) (ctx.stage == Stage::Half ? w->at_half : w->at_full) = w->load(P.m, wall_a_, wall_unit_, P.n_real);
     std::apply([&](auto&... t) { (complete(t, ctx, P), ...); }, terms_);
     return rep;
@@ -93,6 +115,35 @@ class EvaluatorImpl final : public Evaluator<D> {
     for (std::size_t i = 0; i < P.n_real; ++i) {
       const double rate = -elapsed * P.dndt[i] / (D * P.n[i]);
       P.h[i] *= std::exp(std::clamp(rate, -0.5, 0.5));
+    }
+  }
+
+  // With obstacles: which entries are fluid (reals and their images) and which are wall
+  // particles (and their images), and the weight of each in the sums (from the walls' last
+  // state; weigh() renews it once the walls are updated).
+  void classify(const Particles<D>& P) {
+    if constexpr (D == 2) {
+      if (!this->walls_) return;
+      // Every entry past the reals has a source (the injected ones are their own).
+      const std::size_t total = P.size(), w0 = this->walls_->first(), w1 = w0 + this->walls_->size();
+      const auto& src = ghosts_.sources();
+      fluid_.assign(total, 1);
+      solid_.assign(total, 0);
+      for (std::size_t k = P.n_real; k < total; ++k) {
+        const std::uint32_t s = src[k - P.n_real];
+        fluid_[k] = s < P.n_real;
+        solid_[k] = s >= w0 && s < w1;
+      }
+      weigh(P);
+    }
+  }
+  void weigh(const Particles<D>& P) {
+    if constexpr (D == 2) {
+      const std::size_t total = P.size(), w0 = this->walls_->first();
+      const auto& src = ghosts_.sources();
+      nu_.assign(total, 1.0);
+      for (std::size_t k = P.n_real; k < total; ++k)
+        if (solid_[k]) nu_[k] = this->walls_->weight(src[k - P.n_real] - w0);
     }
   }
 
@@ -150,6 +201,8 @@ class EvaluatorImpl final : public Evaluator<D> {
   WideNeighbours wide_;
   std::vector<std::uint32_t> order_;
   std::vector<std::uint8_t> wall_mask_;
+  std::vector<std::uint8_t> fluid_, solid_;  // per entry, with obstacles only
+  std::vector<double> nu_;                   // per entry, with obstacles only
   std::vector<double> wall_a_, wall_unit_;
   mutable std::vector<std::uint8_t> bad_;
   long full_evaluations_ = 0;

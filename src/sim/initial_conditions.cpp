@@ -44,7 +44,8 @@ template <int D>
 std::size_t deposit_energy(Particles<D>& P, const EnergyDepositSpec& dep);
 
 template <int D>
-Particles<D> build_particles(const Scene& scene, const MaterialTable& materials, std::vector<LatticeNote>* notes) {
+Particles<D> build_particles(const Scene& scene, const MaterialTable& materials, std::vector<LatticeNote>* notes,
+                             const WallGeometry* obstacles) {
   struct Seed {
     std::array<double, D> x;
     std::size_t region;
@@ -72,7 +73,11 @@ Particles<D> build_particles(const Scene& scene, const MaterialTable& materials,
     for (;;) {
       std::array<double, D> x;
       for (int d = 0; d < D; ++d) x[d] = lo[d] + (static_cast<double>(k[d]) + 0.5) * step[d];
-      if (inside<D>(reg, x)) {
+      // Shared-lattice cells that obstacles cover stay empty (the parser allows no other
+      // lattice with obstacles).
+      bool covered = false;
+      if constexpr (D == 2) covered = obstacles && !own && obstacles->covers_cell(k[0], k[1]);
+      if (!covered && inside<D>(reg, x)) {
         seeds.push_back({x, r, volume});
         ++made;
       }
@@ -148,8 +153,27 @@ std::size_t deposit_energy(Particles<D>& P, const EnergyDepositSpec& dep) {
   return count;
 }
 
-template Particles<1> build_particles<1>(const Scene&, const MaterialTable&, std::vector<LatticeNote>*);
-template Particles<2> build_particles<2>(const Scene&, const MaterialTable&, std::vector<LatticeNote>*);
+PointState region_state_at(const Scene& scene, const MaterialTable& materials, const std::vector<double>& x) {
+  PointState st;
+  for (const RegionSpec& reg : scene.regions) {
+    bool in = true;
+    for (std::size_t d = 0; d < x.size(); ++d) in = in && x[d] >= reg.box_min[d] && x[d] < reg.box_max[d];
+    if (!in) continue;
+    std::size_t mat = 0;
+    while (materials[mat].name != reg.material) ++mat;
+    const Eos& eos = *materials[mat].eos;
+    st.rho = reg.density;
+    st.p = reg.pressure;
+    st.u = eos.internal_energy(reg.density, reg.pressure);
+    st.c = eos.evaluate(st.rho, st.u).c;
+    st.material = static_cast<std::int32_t>(mat);
+    st.found = true;
+  }
+  return st;
+}
+
+template Particles<1> build_particles<1>(const Scene&, const MaterialTable&, std::vector<LatticeNote>*, const WallGeometry*);
+template Particles<2> build_particles<2>(const Scene&, const MaterialTable&, std::vector<LatticeNote>*, const WallGeometry*);
 template std::size_t deposit_energy<1>(Particles<1>&, const EnergyDepositSpec&);
 template std::size_t deposit_energy<2>(Particles<2>&, const EnergyDepositSpec&);
 

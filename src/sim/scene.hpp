@@ -160,6 +160,27 @@ struct WallLoadSpec {
   double height = 1.0;     // m: 1D only, the force is (p - p0) height
 };
 
+// Rigid obstacles (2D): polygons or wedge arrays described for blastsph-geometry, whose wall
+// particles the skew-gradient treatment (Eqs. 28-31) drives.
+struct ObstaclesSpec {
+  bool enabled = false;
+  std::string geometry;  // the tool's input, run at the scene's spacing (absolute path)
+  std::string walls;     // or a wall-particle file made beforehand (absolute path)
+  bool no_slip = false;  // "free" (the paper's inviscid runs) or "no" slip
+  double skew = 10.0;    // c of lambda = -c n, Eq. (30)
+  bool corrected = true; // gradient = "corrected" (exact for linear fields) or "as_printed"
+  int layers = 4;        // particle layers inside each surface: a support of 2 eta dx
+  int line = 0;
+};
+
+// The volume fraction of a material that has passed x = x_exit (the foam that left the
+// trap, n_f V_p0 / V_f0 of Figs. 13b and 17b), every step.
+struct EscapeSpec {
+  bool enabled = false;
+  std::string material;
+  double x = 0.0;  // m
+};
+
 // A pressure gauge: the kernel-interpolated pressure at a fixed point, every step.
 struct GaugeSpec {
   std::string name;
@@ -186,6 +207,8 @@ struct Scene {
   std::vector<GaugeSpec> gauges;
   std::optional<InflowBoundarySpec> inflow;
   WallLoadSpec wall_load;
+  ObstaclesSpec obstacles;
+  EscapeSpec escape;
   ReferenceSpec reference;
 };
 

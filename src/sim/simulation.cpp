@@ -15,7 +15,8 @@ MaterialTable build_materials(const Scene& scene) {
 }
 
 template <int D>
-std::unique_ptr<Simulation<D>> assemble(const Scene& scene) {
+std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* obstacles) {
+  if (scene.obstacles.enabled && !obstacles) throw std::logic_error("a scene with [obstacles] needs its wall geometry");
   auto sim = std::make_unique<Simulation<D>>();
   sim->materials = build_materials(scene);
   for (int d = 0; d < D; ++d) {
@@ -23,7 +24,7 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene) {
     sim->box.hi[d] = scene.domain.max[d];
     sim->box.face[d] = scene.domain.faces[d];
   }
-  sim->particles = build_particles<D>(scene, sim->materials, &sim->lattice);
+  sim->particles = build_particles<D>(scene, sim->materials, &sim->lattice, obstacles);
 
   EvaluatorConfig ec;
   ec.kernel = scene.kernel.type;
@@ -93,6 +94,37 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene) {
     sim->evaluator->attach(sim->wall.get());
   }
 
+  // Rigid obstacles by the skew-gradient treatment (boundaries/skew_gradient_walls.hpp).
+  if constexpr (D == 2) {
+    if (scene.obstacles.enabled) {
+      SkewWallConfig wc;
+      wc.skew = scene.obstacles.skew;
+      wc.no_slip = scene.obstacles.no_slip;
+      wc.eta = scene.kernel.eta;
+      wc.corrected = scene.obstacles.corrected;
+      const double n_lattice = 1.0 / (obstacles->spacing * obstacles->spacing);
+      sim->obstacles = std::make_unique<SkewGradientWalls<D>>(*obstacles, wc, [&](const Vec<D>& x) {
+        const PointState ps = region_state_at(scene, sim->materials, {x[0], x[1]});
+        WallState<D> w;
+        w.rho = ps.rho;
+        w.n = n_lattice;
+        w.p = ps.p;
+        w.u = ps.u;
+        w.c = ps.c;
+        w.material = ps.material;
+        return w;
+      });
+      sim->evaluator->attach(sim->obstacles.get());
+      std::size_t corners = 0;
+      for (auto c : obstacles->corner) corners += c;
+      sim->notes.push_back(fmt::format("obstacles: {} from {}, {} wall and {} virtual particles ({} at corners), {} slip, "
+                                       "skew c = {:g}, {} gradient",
+                                       obstacles->obstacles.size(), obstacles->source, sim->obstacles->surface_count(),
+                                       sim->obstacles->size() - sim->obstacles->surface_count(), corners,
+                                       wc.no_slip ? "no" : "free", wc.skew, wc.corrected ? "corrected" : "as-printed"));
+    }
+  }
+
   sim->driver.end_time = scene.info.end_time;
   sim->driver.output_interval = scene.output.interval;
   sim->driver.max_steps = scene.time.max_steps;
@@ -105,7 +137,7 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene) {
   return sim;
 }
 
-template std::unique_ptr<Simulation<1>> assemble<1>(const Scene&);
-template std::unique_ptr<Simulation<2>> assemble<2>(const Scene&);
+template std::unique_ptr<Simulation<1>> assemble<1>(const Scene&, const WallGeometry*);
+template std::unique_ptr<Simulation<2>> assemble<2>(const Scene&, const WallGeometry*);
 
 }  // namespace bsph

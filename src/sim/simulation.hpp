@@ -20,6 +20,7 @@ struct Simulation {
   Particles<D> particles;
   std::unique_ptr<OpenBuffers<D>> open;  // inflow/outflow buffers, when a face is open
   std::unique_ptr<WallForceProbe> wall;  // the measured wall, when the scene has [wall_load]
+  std::unique_ptr<SkewGradientWalls<D>> obstacles;  // rigid obstacles, when the scene has [obstacles] (2D)
   std::unique_ptr<Evaluator<D>> evaluator;
   DriverConfig driver;
   std::vector<LatticeNote> lattice;
@@ -28,10 +29,11 @@ struct Simulation {
 
 MaterialTable build_materials(const Scene& scene);
 
+// `obstacles`: what the scene's [obstacles] table made (io/obstacle_loader); required then.
 template <int D>
-std::unique_ptr<Simulation<D>> assemble(const Scene& scene);
+std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* obstacles = nullptr);
 
-extern template std::unique_ptr<Simulation<1>> assemble<1>(const Scene&);
-extern template std::unique_ptr<Simulation<2>> assemble<2>(const Scene&);
+extern template std::unique_ptr<Simulation<1>> assemble<1>(const Scene&, const WallGeometry*);
+extern template std::unique_ptr<Simulation<2>> assemble<2>(const Scene&, const WallGeometry*);
 
 }  // namespace bsph

@@ -39,15 +39,17 @@ class DensityHSolver {
   const DensityHParams& params() const { return prm_; }
 
   // Solves every real particle, starting from its current h (the caller's prediction), with
-  // neighbours taken from `grid` (which must hold reals and ghosts).
-  DensityHStats solve(Particles<D>& P, const CellGrid<D>& grid) const;
+  // neighbours taken from `grid` (which must hold reals and ghosts). `nu`, when given, weighs
+  // each entry's term of the sums (an obstacle's wall particle stands for nu fluid particles,
+  // boundaries/skew_gradient_walls.hpp); without it every entry counts once.
+  DensityHStats solve(Particles<D>& P, const CellGrid<D>& grid, const double* nu = nullptr) const;
 
  private:
   DensityHParams prm_;
 };
 
 template <int D, class K>
-DensityHStats DensityHSolver<D, K>::solve(Particles<D>& P, const CellGrid<D>& grid) const {
+DensityHStats DensityHSolver<D, K>::solve(Particles<D>& P, const CellGrid<D>& grid, const double* nu) const {
   const double etaD = pow_d<D>(prm_.eta);
   const double sqrt_tol = std::sqrt(prm_.tolerance);
   std::uint64_t iters = 0, ngb = 0, regathers = 0;
@@ -58,6 +60,7 @@ DensityHStats DensityHSolver<D, K>::solve(Particles<D>& P, const CellGrid<D>& gr
 #pragma omp parallel reduction(+ : iters, ngb, regathers, failures) reduction(max : hmax)
   {
     std::vector<double> rs;  // candidate distances, reused across the Newton steps
+    std::vector<double> ws;  // and their weights, when entries are weighted
     rs.reserve(256);
 #pragma omp for schedule(dynamic, 128)
     for (std::size_t i = 0; i < P.n_real; ++i) {
@@ -73,12 +76,14 @@ DensityHStats DensityHSolver<D, K>::solve(Particles<D>& P, const CellGrid<D>& gr
         count = 0;
         const KernelAt<K, D> kh(hh);
         const double rmax = K::support * hh;
-        for (double r : rs) {
+        for (std::size_t k = 0; k < rs.size(); ++k) {
+          const double r = rs[k];
           if (r >= rmax) continue;
           double w, dwdh;
           kh.w_dwdh(r, w, dwdh);
-          n += w;
-          dndh += dwdh;
+          const double nu_j = nu ? ws[k] : 1.0;
+          n += nu_j * w;
+          dndh += nu_j * dwdh;
           ++count;
         }
       };
@@ -87,18 +92,21 @@ DensityHStats DensityHSolver<D, K>::solve(Particles<D>& P, const CellGrid<D>& gr
       auto gather = [&](double hh) {
         reach = K::support * hh * (1.0 + prm_.search_skin);
         rs.clear();
+        ws.clear();
         n = dndh = 0.0;
         count = 0;
         const KernelAt<K, D> kh(hh);
         const double r2max = (K::support * hh) * (K::support * hh);
-        grid.for_each_within(xi, reach, [&](std::uint32_t, const Vec<D>&, double r2) {
+        grid.for_each_within(xi, reach, [&](std::uint32_t j, const Vec<D>&, double r2) {
           const double r = std::sqrt(r2);
           rs.push_back(r);
+          const double nu_j = nu ? nu[j] : 1.0;
+          if (nu) ws.push_back(nu_j);
           if (r2 >= r2max) return;
           double w, dwdh;
           kh.w_dwdh(r, w, dwdh);
-          n += w;
-          dndh += dwdh;
+          n += nu_j * w;
+          dndh += nu_j * dwdh;
           ++count;
         });
       };

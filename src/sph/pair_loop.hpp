@@ -76,6 +76,16 @@ struct FieldView {
   std::array<const double*, D> v;
   const double *m, *rho, *u, *p, *c, *n, *pv2o;
   const double *alpha, *kappa, *divv;
+  // Obstacle wall and virtual particles (null in scenes without obstacles): they carry an
+  // extrapolated state, not mass of their own, so terms that exchange mass skip them.
+  const std::uint8_t* solid = nullptr;
+};
+
+// How much each neighbour counts in the sums: nu[j] fluid particles (null: 1 for all). The
+// wall particles of obstacles stand for the fluid they mirror (boundaries/skew_gradient_walls.hpp).
+struct NeighbourWeights {
+  const double* nu = nullptr;
+  const std::uint8_t* solid = nullptr;
 };
 
 template <class K, int D>
@@ -145,10 +155,10 @@ inline void term_finish(const T& t, const SelfData<D>& s, const L& local) {
 }  // namespace detail
 
 template <int D>
-FieldView<D> field_view(const Particles<D>& P, const PairCache& cache) {
+FieldView<D> field_view(const Particles<D>& P, const PairCache& cache, const std::uint8_t* solid = nullptr) {
   auto opt = [](const std::vector<double>& f) { return f.empty() ? nullptr : f.data(); };
   FieldView<D> view{{}, P.m.data(), P.rho.data(), P.u.data(), P.p.data(), P.c.data(), P.n.data(),
-                    cache.pv2o.data(), opt(P.alpha), opt(P.kappa), opt(P.divv)};
+                    cache.pv2o.data(), opt(P.alpha), opt(P.kappa), opt(P.divv), solid};
   for (int d = 0; d < D; ++d) view.v[d] = P.v[d].data();
   return view;
 }
@@ -162,11 +172,12 @@ struct PairLoop {
 
   static void run(Particles<D>& P, const CellGrid<D>& grid, const PairCache& cache, const WideNeighbours& wide,
                   std::array<std::vector<double>, D>& a, std::vector<double>& dudt, std::vector<double>& dmdt,
-                  const std::tuple<Terms...>& terms, const PairSplit& split = {}) {
+                  const std::tuple<Terms...>& terms, const PairSplit& split = {}, const NeighbourWeights& weights = {}) {
     const double* __restrict ih = cache.ih.data();
     const double* __restrict gn = cache.gn.data();
     const double* __restrict hh = P.h.data();
-    const FieldView<D> view = field_view(P, cache);
+    const FieldView<D> view = field_view(P, cache, weights.solid);
+    const double* __restrict nu = weights.nu;
     const Particles<D>& Q = P;
     constexpr auto all = std::index_sequence_for<Terms...>{};
 #pragma omp parallel for schedule(dynamic, 256)
@@ -212,9 +223,22 @@ struct PairLoop {
         pr.gj = gn[j] * K::df_over_q(pr.r * ih[j]);
         pr.gbar = 0.5 * (pr.gi + pr.gj);
         const double a_before = acc.a[split.axis];
-        [&]<std::size_t... I>(std::index_sequence<I...>) {
-          (detail::term_pair(std::get<I>(terms), s, pr, view, acc, std::get<I>(locals)), ...);
-        }(all);
+        if (nu && nu[j] != 1.0) {
+          // A weighted neighbour: its terms count nu_j times (the terms' own locals, gradient
+          // estimates of the switches, count it once).
+          Accum<D> one;
+          [&]<std::size_t... I>(std::index_sequence<I...>) {
+            (detail::term_pair(std::get<I>(terms), s, pr, view, one, std::get<I>(locals)), ...);
+          }(all);
+          acc.a += nu[j] * one.a;
+          acc.dudt += nu[j] * one.dudt;
+          acc.vgradw += nu[j] * one.vgradw;
+          acc.dmdt += nu[j] * one.dmdt;
+        } else {
+          [&]<std::size_t... I>(std::index_sequence<I...>) {
+            (detail::term_pair(std::get<I>(terms), s, pr, view, acc, std::get<I>(locals)), ...);
+          }(all);
+        }
         if (split.mask && split.mask[j]) {
           split_a += acc.a[split.axis] - a_before;
           const double unit_j = 1.0 / (view.n[j] * view.n[j] * Q.omega[j]);

@@ -9,6 +9,7 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "support/scene_run.hpp"
 #include "support/temp_dir.hpp"
 
 namespace bsph {
@@ -47,13 +48,33 @@ TEST(Cli, UnknownOptionIsBadInput) { EXPECT_EQ(run("run --frobnicate x.toml").co
 TEST(Cli, CheckAcceptsTheShippedCases) {
   int checked = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(test::source_path("cases"))) {
-    if (e.path().extension() != ".toml") continue;
+    // Geometry descriptions (*.geometry.toml) are blastsph-geometry's input, not scenes;
+    // checking a scene with [obstacles] runs the tool on its geometry.
+    if (e.path().extension() != ".toml" || e.path().string().ends_with(".geometry.toml")) continue;
     const auto r = run("check " + e.path().string());
     EXPECT_EQ(r.code, 0) << e.path() << "\n" << r.output;
     EXPECT_NE(r.output.find("is valid"), std::string::npos) << r.output;
     ++checked;
   }
-  EXPECT_GE(checked, 17);
+  EXPECT_GE(checked, 22);
+}
+
+// Bad obstacle geometry is bad input: exit code 2, the geometry file's line and the
+// offending polygon and vertex in the message, and no run directory.
+TEST(Cli, BadObstacleGeometryExitsWithTwoAndCreatesNothing) {
+  test::TempDir dir("cli");
+  write(dir / "bad.geometry.toml", "[[polygon]]\nname = \"bow\"\nvertices = [[0.5, 0.02], [0.6, 0.08], [0.6, 0.02], [0.5, 0.08]]\n");
+  std::string scene = test::read_text(test::source_path("cases/trap/quiescent_trap.toml"));
+  scene.replace(scene.find("geometry = \"shock_trap.geometry.toml\""), 37, "geometry = \"bad.geometry.toml\"");
+  write(dir / "scene.toml", scene);
+  const auto out = dir / "never";
+  const auto r = run("run " + (dir / "scene.toml").string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("obstacles.geometry"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bad.geometry.toml:1:1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'bow'"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(run("check " + (dir / "scene.toml").string()).code, 2);
 }
 
 TEST(Cli, BadSceneExitsWithTwoAndCreatesNothing) {

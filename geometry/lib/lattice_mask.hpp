@@ -1,0 +1,15 @@
+#pragma once
+// The fluid lattice cells an obstacle covers, so the solver can leave them empty.
+#include "geom_types.hpp"
+
+namespace bsph::geom {
+
+// Cells whose centre is strictly inside an obstacle (or, when periodic_y, a copy at y +- k H).
+// A centre exactly on a boundary is decided by the usual half-open crossing rule.
+LatticeMask build_lattice_mask(const std::vector<Obstacle>& obstacles, const Lattice& lat);
+
+// Even-odd point-in-obstacle test over the outer ring and its holes, with the same
+// crossing rule as the mask (no periodic copies).
+bool inside(const Obstacle& o, Vec2 p);
+
+}  // namespace bsph::geom

@@ -1,0 +1,51 @@
+#pragma once
+// Counts, after every step, the fluid particles that lie inside an obstacle: a rigid wall
+// that works keeps this at zero. It watches and never moves a particle, so a leaking wall
+// shows here instead of being hidden.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+
+#include "boundaries/wall_geometry.hpp"
+#include "sim/run_observer.hpp"
+
+namespace bsph {
+
+template <int D>
+class ObstaclePenetration final : public RunObserver<D> {
+ public:
+  explicit ObstaclePenetration(const WallGeometry& g) : g_(g) {}
+
+  void on_step(const Particles<D>& P, const StepInfo& info) override {
+    if constexpr (D == 2) {
+      std::size_t count = 0, first = P.n_real;
+#pragma omp parallel for schedule(static) reduction(+ : count) reduction(min : first)
+      for (std::size_t i = 0; i < P.n_real; ++i)
+        if (g_.inside(P.x[0][i], P.x[1][i])) {
+          ++count;
+          first = std::min(first, i);
+        }
+      if (count == 0) return;
+      particle_steps += count;
+      if (count > most) most = count;
+      if (!seen) {
+        seen = true;
+        first_time = info.time;
+        first_id = P.id[first];
+        first_x = {P.x[0][first], P.x[1][first]};
+      }
+    }
+  }
+
+  bool seen = false;
+  std::size_t most = 0;                 // the largest count after any one step
+  std::uint64_t particle_steps = 0;     // sum over steps of the count
+  double first_time = 0.0;              // when the first was seen
+  std::int64_t first_id = -1;           // and which particle, where
+  std::array<double, 2> first_x{};
+
+ private:
+  const WallGeometry& g_;
+};
+
+}  // namespace bsph

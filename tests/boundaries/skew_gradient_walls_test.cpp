@@ -1,0 +1,157 @@
+// The skew-gradient wall treatment (Eqs. 28-31) on a handful of particles: a flat obstacle
+// face at x = 0 with fluid on a square lattice at x < 0, so every sum can be checked against
+// the field the fluid carries.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "boundaries/skew_gradient_walls.hpp"
+#include "sph/cell_grid.hpp"
+#include "sph/kernel_wendland_c6.hpp"
+
+namespace bsph {
+namespace {
+
+constexpr double dx = 0.01, eta = 2.0;
+constexpr int rows = 24;  // periodic-free: the wall particles checked sit mid-height
+
+// Wall particles of the face x = 0 (normal -x) in `layers` layers at depth (k + 1/2) dx.
+WallGeometry flat_face(int layers) {
+  WallGeometry g;
+  g.spacing = dx;
+  g.domain_lo = {-0.2, 0.0};
+  g.domain_hi = {0.2, rows * dx};
+  g.layers = layers;
+  for (int k = 0; k < layers; ++k)
+    for (int j = 0; j < rows; ++j) {
+      g.x[0].push_back((k + 0.5) * dx);
+      g.x[1].push_back((j + 0.5) * dx);
+      g.normal[0].push_back(-1.0);
+      g.normal[1].push_back(0.0);
+      g.layer.push_back(k);
+      g.obstacle.push_back(0);
+      g.corner.push_back(0);
+    }
+  return g;
+}
+
+struct Field {
+  double p0, gx, gy;  // p = p0 + gx x + gy y
+  Vec<2> v;
+};
+
+// Fluid lattice x in [-12 dx, 0): reals carrying the field, then the walls injected.
+struct Bench {
+  Particles<2> P;
+  CellGrid<2> grid;
+  std::vector<std::uint8_t> fluid;
+  SkewGradientWalls<2> walls;
+
+  Bench(const Field& f, bool no_slip, bool corrected = true, bool tangential = true)
+      : walls(flat_face(4), SkewWallConfig{10.0, no_slip, eta, corrected, tangential}, [](const Vec<2>&) {
+          WallState<2> s;
+          s.rho = s.n = s.p = s.u = s.c = 1.0;
+          return s;
+        }) {
+    const int cols = 12;
+    P.resize(cols * rows);
+    P.n_real = P.size();
+    std::size_t i = 0;
+    for (int a = 0; a < cols; ++a)
+      for (int j = 0; j < rows; ++j, ++i) {
+        P.x[0][i] = -(a + 0.5) * dx;
+        P.x[1][i] = (j + 0.5) * dx;
+        P.v[0][i] = f.v[0];
+        P.v[1][i] = f.v[1];
+        P.n[i] = 1.0 / (dx * dx);
+        P.h[i] = eta * dx;
+        P.p[i] = f.p0 + f.gx * P.x[0][i] + f.gy * P.x[1][i];
+        P.rho[i] = 1.2;
+        P.u[i] = 2.5e5;
+        P.c[i] = 340.0;
+        P.m[i] = P.rho[i] / P.n[i];
+        P.omega[i] = 1.0;
+      }
+    walls.inject(P);
+    fluid.assign(P.size(), 0);
+    std::fill(fluid.begin(), fluid.begin() + P.n_real, 1);
+    grid.build(P.x, P.size(), eta * dx);
+    walls.update<WendlandC6<2>>(P, grid, fluid.data());
+  }
+};
+
+// Mid-height wall particle of layer k.
+std::size_t particle(int k) { return static_cast<std::size_t>(k * rows + rows / 2); }
+
+TEST(SkewGradientWalls, UniformStateIsCarriedIntoEveryLayer) {
+  const Bench b({1e5, 0.0, 0.0, Vec<2>(0.0, 0.0)}, false);
+  for (int k = 0; k < 4; ++k) {
+    const auto& s = b.walls.state(particle(k));
+    EXPECT_NEAR(s.p, 1e5, 1e-9 * 1e5) << "layer " << k;
+    EXPECT_NEAR(s.rho, 1.2, 1e-12) << "layer " << k;
+    EXPECT_NEAR(s.n, 1.0 / (dx * dx), 1e-9 / (dx * dx)) << "layer " << k;
+  }
+  EXPECT_EQ(b.walls.dry(), 0u);
+}
+
+// Eqs. (28)-(29) as printed, on this lattice (Wendland C6, h = 2 dx, c = 10, the wall
+// particle half a spacing below the surface, the nearest fluid a spacing away): the skew
+// gradient of a linear field is 0.1712 of it along the normal and 0.5271 along the wall
+// (the same sums done independently in Python gave 0.171209 and 0.527071). The near strip the
+// one-sided kernel misses holds most of Wendland C6's gradient moment: hence the corrected
+// form (docs/decisions.md, "Obstacle walls"), which is exact for a linear field.
+TEST(SkewGradientWalls, GradientAsPrintedMissesMostOfALinearField) {
+  const double g = 1e6;  // Pa/m
+  const Bench bx({1e5, g, 0.0, Vec<2>(0.0, 0.0)}, false, false);
+  const Bench by({1e5, 0.0, g, Vec<2>(0.0, 0.0)}, false, false);
+  const Vec<2> gx = bx.walls.gradient(bx.walls.wall_of(particle(0)), 2);
+  const Vec<2> gy = by.walls.gradient(by.walls.wall_of(particle(0)), 2);
+  EXPECT_NEAR(gx[0] / g, 0.171209, 1e-5);
+  EXPECT_NEAR(gy[1] / g, 0.527071, 1e-5);
+  EXPECT_NEAR(gx[1] / g, 0.0, 1e-9);
+  EXPECT_NEAR(gy[0] / g, 0.0, 1e-9);
+}
+
+TEST(SkewGradientWalls, CorrectedGradientAndAverageAreExactForALinearField) {
+  const double g = 1e6, p0 = 1e5;
+  for (const Vec<2> dir : {Vec<2>(1.0, 0.0), Vec<2>(0.0, 1.0), Vec<2>(0.6, -0.8)}) {
+    const Bench b({p0, g * dir[0], g * dir[1], Vec<2>(0.0, 0.0)}, false, true, false);
+    const Vec<2> grad = b.walls.gradient(b.walls.wall_of(particle(0)), 2);
+    EXPECT_NEAR(grad[0], g * dir[0], 1e-9 * g);
+    EXPECT_NEAR(grad[1], g * dir[1], 1e-9 * g);
+    // Eq. (31) as printed then continues the field into every layer.
+    for (int k = 0; k < 4; ++k) {
+      const std::size_t i = particle(k);
+      const double x = (k + 0.5) * dx, y = (rows / 2 + 0.5) * dx;
+      EXPECT_NEAR(b.walls.state(i).p, p0 + g * (dir[0] * x + dir[1] * y), 1e-9 * p0) << "layer " << k;
+    }
+  }
+}
+
+// Eq. (31) along the wall only (the default): every layer carries the wall particle's value
+// for a normal gradient, and a tangential one is still followed.
+TEST(SkewGradientWalls, TangentialExtrapolationHoldsTheWallValueAlongTheNormal) {
+  const double g = 1e6, p0 = 1e5;
+  const Bench b({p0, g * 0.6, g * -0.8, Vec<2>(0.0, 0.0)}, false);
+  const double y = (rows / 2 + 0.5) * dx;
+  for (int k = 0; k < 4; ++k)
+    EXPECT_NEAR(b.walls.state(particle(k)).p, p0 + g * (0.6 * 0.5 * dx - 0.8 * y), 1e-9 * p0) << "layer " << k;
+}
+
+// Velocity in the wall: free slip reverses the normal component, no slip the whole vector.
+TEST(SkewGradientWalls, VelocityIsReflectedInTheWall) {
+  const Vec<2> v(-30.0, 12.0);  // towards the wall (x > 0 is inside) and along it
+  const Bench free_slip({1e5, 0.0, 0.0, v}, false);
+  const Bench no_slip({1e5, 0.0, 0.0, v}, true);
+  for (int k = 0; k < 4; ++k) {
+    const auto& f = free_slip.walls.state(particle(k)).v;
+    EXPECT_NEAR(f[0], 30.0, 1e-9);
+    EXPECT_NEAR(f[1], 12.0, 1e-9);
+    const auto& n = no_slip.walls.state(particle(k)).v;
+    EXPECT_NEAR(n[0], 30.0, 1e-9);
+    EXPECT_NEAR(n[1], -12.0, 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace bsph
