@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <regex>
@@ -282,11 +281,11 @@ json run_scene(const Scene& scene, const RunOptions& opt) {
   if (scene.obstacles.enabled) {
     const ScratchDir scratch;
     obstacles = load_obstacles(scene, scratch.path);
-    fs::create_directories(opt.out);
     const fs::path dest = opt.out / "geometry";
     if (fs::exists(dest) && !fs::exists(dest / "walls.txt"))
       throw OutputDirError(fmt::format("{} exists and is not a run's geometry (no walls.txt); move it or choose another --out",
                                        dest.string()));
+    fs::create_directories(opt.out);
     fs::remove_all(dest);
     fs::copy(scratch.path, dest, fs::copy_options::recursive);
     obstacles->source = (dest / "walls.txt").string();
