@@ -42,14 +42,20 @@ class DensityHSolver {
   // neighbours taken from `grid` (which must hold reals and ghosts). `nu`, when given, weighs
   // each entry's term of the sums (an obstacle's wall particle stands for nu fluid particles,
   // boundaries/skew_gradient_walls.hpp); without it every entry counts once.
-  DensityHStats solve(Particles<D>& P, const CellGrid<D>& grid, const double* nu = nullptr) const;
+  DensityHStats solve(Particles<D>& P, const CellGrid<D>& grid, const double* nu = nullptr) const {
+    return nu ? solve_impl<true>(P, grid, nu) : solve_impl<false>(P, grid, nu);
+  }
 
  private:
+  template <bool Weighted>
+  DensityHStats solve_impl(Particles<D>& P, const CellGrid<D>& grid, const double* nu) const;
+
   DensityHParams prm_;
 };
 
 template <int D, class K>
-DensityHStats DensityHSolver<D, K>::solve(Particles<D>& P, const CellGrid<D>& grid, const double* nu) const {
+template <bool Weighted>
+DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D>& grid, const double* nu) const {
   const double etaD = pow_d<D>(prm_.eta);
   const double sqrt_tol = std::sqrt(prm_.tolerance);
   std::uint64_t iters = 0, ngb = 0, regathers = 0;
@@ -81,7 +87,8 @@ DensityHStats DensityHSolver<D, K>::solve(Particles<D>& P, const CellGrid<D>& gr
           if (r >= rmax) continue;
           double w, dwdh;
           kh.w_dwdh(r, w, dwdh);
-          const double nu_j = nu ? ws[k] : 1.0;
+          double nu_j = 1.0;
+          if constexpr (Weighted) nu_j = ws[k];
           n += nu_j * w;
           dndh += nu_j * dwdh;
           ++count;
@@ -100,8 +107,11 @@ DensityHStats DensityHSolver<D, K>::solve(Particles<D>& P, const CellGrid<D>& gr
         grid.for_each_within(xi, reach, [&](std::uint32_t j, const Vec<D>&, double r2) {
           const double r = std::sqrt(r2);
           rs.push_back(r);
-          const double nu_j = nu ? nu[j] : 1.0;
-          if (nu) ws.push_back(nu_j);
+          double nu_j = 1.0;
+          if constexpr (Weighted) {
+            nu_j = nu[j];
+            ws.push_back(nu_j);
+          }
           if (r2 >= r2max) return;
           double w, dwdh;
           kh.w_dwdh(r, w, dwdh);

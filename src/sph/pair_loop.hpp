@@ -173,6 +173,18 @@ struct PairLoop {
   static void run(Particles<D>& P, const CellGrid<D>& grid, const PairCache& cache, const WideNeighbours& wide,
                   std::array<std::vector<double>, D>& a, std::vector<double>& dudt, std::vector<double>& dmdt,
                   const std::tuple<Terms...>& terms, const PairSplit& split = {}, const NeighbourWeights& weights = {}) {
+    // Weighted neighbours (obstacles) get their own loop: scenes without them pay nothing per pair.
+    if (weights.nu)
+      run_impl<true>(P, grid, cache, wide, a, dudt, dmdt, terms, split, weights);
+    else
+      run_impl<false>(P, grid, cache, wide, a, dudt, dmdt, terms, split, weights);
+  }
+
+ private:
+  template <bool Weighted>
+  static void run_impl(Particles<D>& P, const CellGrid<D>& grid, const PairCache& cache, const WideNeighbours& wide,
+                       std::array<std::vector<double>, D>& a, std::vector<double>& dudt, std::vector<double>& dmdt,
+                       const std::tuple<Terms...>& terms, const PairSplit& split, const NeighbourWeights& weights) {
     const double* __restrict ih = cache.ih.data();
     const double* __restrict gn = cache.gn.data();
     const double* __restrict hh = P.h.data();
@@ -223,7 +235,9 @@ struct PairLoop {
         pr.gj = gn[j] * K::df_over_q(pr.r * ih[j]);
         pr.gbar = 0.5 * (pr.gi + pr.gj);
         const double a_before = acc.a[split.axis];
-        if (nu && nu[j] != 1.0) {
+        bool weighted = false;
+        if constexpr (Weighted) weighted = nu[j] != 1.0;
+        if (weighted) {
           // A weighted neighbour: its terms count nu_j times (the terms' own locals, gradient
           // estimates of the switches, count it once).
           Accum<D> one;
