@@ -1,5 +1,6 @@
 # The numerical core and its pieces: header templates plus the compiled parts.
 add_library(blastsph_core STATIC
+  boundaries/obstacle_mirrors.cpp
   materials/eos_registry.cpp
   diagnostics/riemann_exact.cpp
   diagnostics/sedov_exact.cpp

@@ -14,7 +14,7 @@ blastsph_test(sph_tests sph/kernel_test.cpp sph/neighbour_search_test.cpp sph/de
 blastsph_test(physics_tests physics/conservation_test.cpp physics/switch_test.cpp
               physics/multimass_test.cpp)
 blastsph_test(materials_tests materials/eos_test.cpp)
-blastsph_test(boundaries_tests boundaries/skew_gradient_walls_test.cpp)
+blastsph_test(boundaries_tests boundaries/skew_gradient_walls_test.cpp boundaries/obstacle_mirrors_test.cpp)
 blastsph_test(diagnostics_tests diagnostics/riemann_exact_test.cpp diagnostics/sedov_exact_test.cpp)
 blastsph_test(io_tests io/scene_validation_test.cpp io/cli_test.cpp)
 blastsph_test(integration_tests integration/sod_test.cpp integration/determinism_test.cpp integration/guard_test.cpp

@@ -23,7 +23,7 @@ bool inside(const Obstacle& o, Vec2 p) {
   for (const Ring& h : o.holes) crossings(h, p.y, xs);
   long left = 0;
   for (double x : xs) {
-    if (x == p.x) return false;  // on the boundary: outside, as in the mask
+    if (x == p.x) return true;  // on a crossed edge: covered, as in the mask
     left += x < p.x;
   }
   return left % 2 == 1;
@@ -49,13 +49,14 @@ LatticeMask build_lattice_mask(const std::vector<Obstacle>& obstacles, const Lat
         for (const Ring& h : o.holes) crossings(h, yq, xs);
         std::sort(xs.begin(), xs.end());
         for (std::size_t q = 0; q + 1 < xs.size(); q += 2) {
-          // cells with xs[q] < centre < xs[q+1]; the estimate is fixed up exactly in double
+          // cells with xs[q] <= centre <= xs[q+1] (a particle on the surface would be half in
+          // the obstacle, with no image to balance it); the estimate is fixed up exactly
           long a = static_cast<long>(std::floor((xs[q] - lat.x_lo) / dx - 0.5));
-          while (a < m.nx && centre_x(a) <= xs[q]) ++a;
-          while (a > 0 && centre_x(a - 1) > xs[q]) --a;
+          while (a < m.nx && centre_x(a) < xs[q]) ++a;
+          while (a > 0 && centre_x(a - 1) >= xs[q]) --a;
           long b = static_cast<long>(std::floor((xs[q + 1] - lat.x_lo) / dx - 0.5));
-          while (b < m.nx && centre_x(b) < xs[q + 1]) ++b;
-          while (b > 0 && centre_x(b - 1) >= xs[q + 1]) --b;
+          while (b < m.nx && centre_x(b) <= xs[q + 1]) ++b;
+          while (b > 0 && centre_x(b - 1) > xs[q + 1]) --b;
           a = std::max(a, 0L), b = std::min(b, static_cast<long>(m.nx));
           if (a < b) runs.emplace_back(static_cast<int>(a), static_cast<int>(b));
         }

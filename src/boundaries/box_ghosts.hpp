@@ -152,20 +152,10 @@ void BoxGhosts<D>::build(Particles<D>& P, double width, Inject&& inject) {
 template <int D>
 void BoxGhosts<D>::refresh_state(Particles<D>& P) const {
   const std::size_t n0 = P.n_real;
-  const bool has_alpha = !P.alpha.empty(), has_kappa = !P.kappa.empty(), has_divv = !P.divv.empty();
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < source_.size(); ++k) {
     const std::size_t g = n0 + k, s = source_[k];
-    P.h[g] = P.h[s];
-    P.n[g] = P.n[s];
-    P.rho[g] = P.rho[s];
-    P.omega[g] = P.omega[s];
-    P.p[g] = P.p[s];
-    P.c[g] = P.c[s];
-    P.u[g] = P.u[s];
-    if (has_alpha) P.alpha[g] = P.alpha[s];
-    if (has_kappa) P.kappa[g] = P.kappa[s];
-    if (has_divv) P.divv[g] = P.divv[s];
+    P.copy_solved(g, s);
     // A real's image took its velocity when it was made; a neighbour-only particle (an
     // obstacle's wall particle) gets its velocity only after the density stage.
     if (s >= n0)

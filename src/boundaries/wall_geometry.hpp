@@ -4,6 +4,7 @@
 // fluid lattice they cover. Plain data: io/wall_file_reader fills it, the initial conditions
 // drop the covered cells, boundaries/skew_gradient_walls evolves the particles' state.
 // Two-dimensional: obstacles in a planar domain (Sec. IV A).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -71,6 +72,29 @@ struct WallGeometry {
       if (periodic_y && (o.contains(px, py + period) || o.contains(px, py - period))) return true;
     }
     return false;
+  }
+
+  // Distance from a point to the nearest obstacle boundary (periodic copies included).
+  double surface_distance(double px, double py) const {
+    const double period = domain_hi[1] - domain_lo[1];
+    double d2 = INFINITY;
+    auto ring = [&](const Ring& r, double shift) {
+      const std::size_t n = r.vertices.size();
+      for (std::size_t a = 0, b = n - 1; a < n; b = a++) {
+        const double ax = r.vertices[b][0], ay = r.vertices[b][1] + shift;
+        const double ex = r.vertices[a][0] - ax, ey = r.vertices[a][1] + shift - ay, len2 = ex * ex + ey * ey;
+        const double t = len2 > 0.0 ? std::clamp(((px - ax) * ex + (py - ay) * ey) / len2, 0.0, 1.0) : 0.0;
+        const double dx = px - ax - t * ex, dy = py - ay - t * ey;
+        d2 = std::min(d2, dx * dx + dy * dy);
+      }
+    };
+    for (const Obstacle& o : obstacles)
+      for (double shift : {0.0, -period, period}) {
+        if (shift != 0.0 && !periodic_y) continue;
+        ring(o.outer, shift);
+        for (const Ring& h : o.holes) ring(h, shift);
+      }
+    return std::sqrt(d2);
   }
 
   bool covers_cell(long i, long j) const {

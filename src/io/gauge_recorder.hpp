@@ -28,7 +28,10 @@ inline constexpr double gauge_noise_floor = 1e-3;
 template <int D>
 class GaugeRecorder final : public RunObserver<D> {
  public:
-  GaugeRecorder(const std::vector<GaugeSpec>& gauges, KernelType kernel) : gauges_(gauges), kernel_(kernel) {
+  // p_ has a (possibly empty) history per gauge from the start: a run that fails before its
+  // first sample still gets a summary.
+  GaugeRecorder(const std::vector<GaugeSpec>& gauges, KernelType kernel)
+      : gauges_(gauges), kernel_(kernel), p_(gauges.size()) {
     for (const auto& g : gauges_) {
       std::array<double, D> x{};
       for (int d = 0; d < D; ++d) x[d] = g.position[d];
@@ -93,7 +96,6 @@ class GaugeRecorder final : public RunObserver<D> {
  private:
   void sample(const Particles<D>& P, double t) {
     times_.push_back(t);
-    p_.resize(gauges_.size());
     for (std::size_t g = 0; g < gauges_.size(); ++g)
       p_[g].push_back(interpolate_at<D>(kernel_, P, P.p, points_[g]));
   }

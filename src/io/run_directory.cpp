@@ -164,10 +164,11 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
   summary["neighbours"] = {{"mean_within_2h", static_cast<double>(recorder.neighbours) / solved},
                            {"h_iterations_mean", static_cast<double>(recorder.h_iterations) / solved},
                            {"h_regathers", recorder.regathers}};
-  auto minimum = [](const auto& m) { return json{{"value", m.value}, {"time", m.time}}; };
-  summary["positivity"] = {{"min_density", minimum(recorder.min_rho)},
-                           {"min_internal_energy", minimum(recorder.min_u)},
-                           {"min_pressure", minimum(recorder.min_p)}};
+  auto extreme = [](const auto& m) { return json{{"value", m.value}, {"time", m.time}}; };
+  summary["positivity"] = {{"min_density", extreme(recorder.min_rho)},
+                           {"min_internal_energy", extreme(recorder.min_u)},
+                           {"min_pressure", extreme(recorder.min_p)}};
+  summary["extremes"] = {{"max_speed", extreme(recorder.max_speed)}, {"max_density", extreme(recorder.max_rho)}};
   summary["ghosts"] = recorder.ghosts_last;
   summary["wall_reflections"] = recorder.reflected;
   json binding;
@@ -198,12 +199,25 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
   }
   if (penetration) {
     json o = {{"obstacles", obstacles->obstacles.size()},
-              {"wall_particles", sim->obstacles->surface_count()},
-              {"virtual_particles", sim->obstacles->size() - sim->obstacles->surface_count()},
               {"geometry", "geometry/walls.vtp"},
-              {"dry_wall_particles_last", info.eval ? info.eval->dry_walls : 0},
               {"particles_inside_max", penetration->most},
               {"particle_steps_inside", penetration->particle_steps}};
+    if (const auto* w = sim->obstacles.get()) {
+      o["treatment"] = "skew_gradient";
+      o["wall_particles"] = w->surface_count();
+      o["virtual_particles"] = w->size() - w->surface_count();
+      o["dry_wall_particles_last"] = info.eval ? info.eval->dry_walls : 0;
+    }
+    if (const auto* m = sim->mirrors.get()) {
+      // Found inside at an evaluation (half steps included) and put back: a leak the step
+      // observer alone could miss.
+      o["treatment"] = "mirror";
+      o["images_last"] = m->count();
+      o["bounced"] = m->bounced();
+      o["bounced_deepest_m"] = m->deepest();
+      if (const auto& b = m->first_bounce(); m->bounced() > 0)
+        o["first_bounced"] = {{"particle_id", b.id}, {"time", b.time}, {"x", {b.x[0], b.x[1]}}, {"obstacle", b.obstacle}};
+    }
     if (penetration->seen)
       o["first_inside"] = {{"time", penetration->first_time}, {"particle_id", penetration->first_id},
                            {"x", {penetration->first_x[0], penetration->first_x[1]}}};

@@ -3,6 +3,7 @@
 // (for the conservation drift), how often each time-step limit was the binding one, the
 // range of dt, and neighbour and h-solve statistics.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -27,12 +28,18 @@ class RunRecorder final : public RunObserver<D> {
     record_minima(P, info.time);
   }
 
-  // Smallest density, internal energy and pressure any particle had at any step, and when.
+  // Smallest density, internal energy and pressure any particle had at any step, and when;
+  // the largest speed and density (how still a fluid at rest stays).
   struct Minimum {
     double value = std::numeric_limits<double>::infinity();
     double time = 0.0;
   };
   Minimum min_rho, min_u, min_p;
+  struct Maximum {
+    double value = 0.0;
+    double time = 0.0;
+  };
+  Maximum max_speed, max_rho;
 
   Totals<D> initial;
   double dt_min = std::numeric_limits<double>::infinity(), dt_max = 0.0;
@@ -46,6 +53,10 @@ class RunRecorder final : public RunObserver<D> {
       if (P.rho[i] < min_rho.value) min_rho = {P.rho[i], t};
       if (P.u[i] < min_u.value) min_u = {P.u[i], t};
       if (P.p[i] < min_p.value) min_p = {P.p[i], t};
+      if (P.rho[i] > max_rho.value) max_rho = {P.rho[i], t};
+      double v2 = 0.0;
+      for (int d = 0; d < D; ++d) v2 += P.v[d][i] * P.v[d][i];
+      if (v2 > max_speed.value * max_speed.value) max_speed = {std::sqrt(v2), t};
     }
   }
 

@@ -139,7 +139,14 @@ std::string resolved_scene_toml(const Scene& s) {
   }
   if (s.obstacles.enabled) {
     const auto& o = s.obstacles;
-    toml::table t{{"slip", o.no_slip ? "no" : "free"}, {"skew", o.skew}, {"gradient", o.corrected ? "corrected" : "as_printed"}};
+    toml::table t{{"slip", o.no_slip ? "no" : "free"}};
+    if (o.treatment == ObstacleTreatment::Mirror) {
+      t.insert("treatment", "mirror");
+    } else {
+      t.insert("treatment", "skew_gradient");
+      t.insert("skew", o.skew);
+      t.insert("gradient", o.corrected ? "corrected" : "as_printed");
+    }
     if (!o.geometry.empty()) {
       t.insert("geometry", o.geometry);
       t.insert("layers", o.layers);

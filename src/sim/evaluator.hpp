@@ -8,6 +8,7 @@
 #include <string>
 
 #include "boundaries/box_ghosts.hpp"
+#include "boundaries/obstacle_mirrors.hpp"
 #include "boundaries/open_buffers.hpp"
 #include "boundaries/skew_gradient_walls.hpp"
 #include "diagnostics/particle_fault.hpp"
@@ -42,6 +43,8 @@ class Evaluator {
   // Rigid obstacles (sgWBT, Eqs. 28-31), owned by the simulation; planar scenes with an
   // [obstacles] table only.
   void attach(SkewGradientWalls<D>* walls) { walls_ = walls; }
+  // Or rigid obstacles by mirror images of the fluid (boundaries/obstacle_mirrors.hpp).
+  void attach(ObstacleMirrors* mirrors) { mirrors_ = mirrors; }
   // Recomputes f (and the solved fields of P) at the current state. ctx.elapsed (time since
   // the last evaluation) predicts h; ctx.may_reorder allows re-sorting the particles by cell
   // (only when no integrator state is live); switches update at half steps.
@@ -51,6 +54,7 @@ class Evaluator {
   OpenBuffers<D>* open_ = nullptr;
   WallForceProbe* wall_ = nullptr;
   SkewGradientWalls<D>* walls_ = nullptr;
+  ObstacleMirrors* mirrors_ = nullptr;
 };
 
 struct EvaluatorConfig {

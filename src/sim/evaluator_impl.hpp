@@ -36,6 +36,8 @@ class EvaluatorImpl final : public Evaluator<D> {
     // Particles enter and leave through open faces only between steps.
     if (open && (ctx.may_reorder || ctx.first)) open->commit(P, ctx.time);
     rep.reflected = ghosts_.confine(P).reflected;
+    if constexpr (D == 2)
+      if (auto* mirrors = this->mirrors_) mirrors->confine(P, ctx.time);  // counted there (summary.json)
     if (ctx.may_reorder && cfg_.reorder_interval > 0 && ++full_evaluations_ % cfg_.reorder_interval == 0) reorder(P);
     predict_h(P, ctx.elapsed);
 
@@ -49,8 +51,10 @@ class EvaluatorImpl final : public Evaluator<D> {
       try {
         ghosts_.build(P, width, [&](Particles<D>& Q) {
           if (open) open->inject(Q, ctx.time);
-          if constexpr (D == 2)
+          if constexpr (D == 2) {
             if (this->walls_) this->walls_->inject(Q);
+            if (this->mirrors_) this->mirrors_->inject(Q, width);
+          }
         });
       } catch (const std::runtime_error& e) {
         // A smoothing length grown past what the box can image: a particle whose neighbours
@@ -86,6 +90,8 @@ class EvaluatorImpl final : public Evaluator<D> {
         rep.dry_walls = walls->dry();
         weigh(P);
       }
+    if constexpr (D == 2)
+      if (auto* mirrors = this->mirrors_) mirrors->refresh(P);  // before the box imaging copies them
     ghosts_.refresh_state(P);
 
     fill_pair_cache<K, D>(P, cache_);

@@ -68,6 +68,15 @@ Particles<D> build_particles(const Scene& scene, const MaterialTable& materials,
       step[d] = (hi[d] - lo[d]) / static_cast<double>(n[d]);
       volume *= step[d];
     }
+    // With mirror images, a particle closer than half a spacing to a surface would meet its
+    // own image closer than one spacing (at t = 0 a particle 0.01 dx off a slanted face had
+    // 3 times the density); those cells stay empty too (docs/decisions.md, "Obstacle walls").
+    const double clearance = 0.5 * *std::min_element(step.begin(), step.end()) * (1.0 - 1e-6);
+    auto too_close = [&](const std::array<double, D>& x) {
+      if constexpr (D == 2)
+        return scene.obstacles.treatment == ObstacleTreatment::Mirror && obstacles->surface_distance(x[0], x[1]) < clearance;
+      return false;
+    };
     std::array<long, D> k{};
     std::size_t made = 0;
     for (;;) {
@@ -76,7 +85,7 @@ Particles<D> build_particles(const Scene& scene, const MaterialTable& materials,
       // Shared-lattice cells that obstacles cover stay empty (the parser allows no other
       // lattice with obstacles).
       bool covered = false;
-      if constexpr (D == 2) covered = obstacles && !own && obstacles->covers_cell(k[0], k[1]);
+      if constexpr (D == 2) covered = obstacles && !own && (obstacles->covers_cell(k[0], k[1]) || too_close(x));
       if (!covered && inside<D>(reg, x)) {
         seeds.push_back({x, r, volume});
         ++made;

@@ -160,14 +160,18 @@ struct WallLoadSpec {
   double height = 1.0;     // m: 1D only, the force is (p - p0) height
 };
 
-// Rigid obstacles (2D): polygons or wedge arrays described for blastsph-geometry, whose wall
-// particles the skew-gradient treatment (Eqs. 28-31) drives.
+// Rigid obstacles (2D): polygons or wedge arrays described for blastsph-geometry. Their
+// surfaces act by local mirror images of the fluid (boundaries/obstacle_mirrors.hpp, the
+// default) or by the paper's skew-gradient wall particles, Eqs. (28)-(31), which do not yet
+// hold a strong shock (docs/decisions.md, "Obstacle walls").
+enum class ObstacleTreatment { Mirror, SkewGradient };
 struct ObstaclesSpec {
   bool enabled = false;
+  ObstacleTreatment treatment = ObstacleTreatment::Mirror;
   std::string geometry;  // the tool's input, run at the scene's spacing (absolute path)
   std::string walls;     // or a wall-particle file made beforehand (absolute path)
   bool no_slip = false;  // "free" (the paper's inviscid runs) or "no" slip
-  double skew = 10.0;    // c of lambda = -c n, Eq. (30)
+  double skew = 10.0;    // c of lambda = -c n, Eq. (30); skew_gradient only
   bool corrected = true; // gradient = "corrected" (exact for linear fields) or "as_printed"
   int layers = 4;        // particle layers inside each surface: a support of 2 eta dx
   int line = 0;

@@ -94,9 +94,15 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* 
     sim->evaluator->attach(sim->wall.get());
   }
 
-  // Rigid obstacles by the skew-gradient treatment (boundaries/skew_gradient_walls.hpp).
+  // Rigid obstacles by mirror images (boundaries/obstacle_mirrors.hpp) or by the
+  // skew-gradient treatment (boundaries/skew_gradient_walls.hpp).
   if constexpr (D == 2) {
-    if (scene.obstacles.enabled) {
+    if (scene.obstacles.enabled && scene.obstacles.treatment == ObstacleTreatment::Mirror) {
+      sim->mirrors = std::make_unique<ObstacleMirrors>(*obstacles, scene.obstacles.no_slip);
+      sim->evaluator->attach(sim->mirrors.get());
+      sim->notes.push_back(fmt::format("obstacles: {} from {}, mirror images of the fluid, {} slip", obstacles->obstacles.size(),
+                                       obstacles->source, scene.obstacles.no_slip ? "no" : "free"));
+    } else if (scene.obstacles.enabled) {
       SkewWallConfig wc;
       wc.skew = scene.obstacles.skew;
       wc.no_slip = scene.obstacles.no_slip;

@@ -20,7 +20,9 @@ struct Simulation {
   Particles<D> particles;
   std::unique_ptr<OpenBuffers<D>> open;  // inflow/outflow buffers, when a face is open
   std::unique_ptr<WallForceProbe> wall;  // the measured wall, when the scene has [wall_load]
-  std::unique_ptr<SkewGradientWalls<D>> obstacles;  // rigid obstacles, when the scene has [obstacles] (2D)
+  // Rigid obstacles, when the scene has [obstacles] (2D): one of the two treatments.
+  std::unique_ptr<SkewGradientWalls<D>> obstacles;
+  std::unique_ptr<ObstacleMirrors> mirrors;
   std::unique_ptr<Evaluator<D>> evaluator;
   DriverConfig driver;
   std::vector<LatticeNote> lattice;

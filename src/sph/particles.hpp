@@ -80,6 +80,15 @@ struct Particles {
     resize(n_real);
   }
 
+  // Copies what the density/EOS stage solved for entry `from` (h, n, rho, Omega, p, c, u and
+  // the switches' state) to the image `to`; positions, velocities and masses are the
+  // image's own.
+  void copy_solved(std::size_t to, std::size_t from) {
+    for (auto* f : {&h, &n, &rho, &omega, &p, &c, &u}) (*f)[to] = (*f)[from];
+    for (auto* f : {&alpha, &kappa, &divv})
+      if (!f->empty()) (*f)[to] = (*f)[from];
+  }
+
   // Applies the permutation new[k] = old[order[k]] to the real particles (ghosts are dropped;
   // they are rebuilt at the next evaluation). Only valid where no other per-particle state is
   // live, i.e. before the evaluation at a full step.

@@ -1,29 +1,85 @@
 // Scenes with rigid obstacles (cases/trap/): the solver runs blastsph-geometry at the
-// scene's spacing, drops the lattice cells the obstacles cover and drives their wall
-// particles by the skew-gradient treatment (Eqs. 28-31).
+// scene's spacing, drops the lattice cells the obstacles cover and makes their surfaces by
+// mirror images of the fluid (boundaries/obstacle_mirrors.hpp).
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "support/scene_run.hpp"
 
 namespace bsph {
 namespace {
 
+// The Mach 9.4 reflection with the wall at x = 1 m given as a polygon (the slab of
+// flat_wall.geometry.toml) against the same strip with a mirror x_max face at x = 1: both
+// lattices are the same at dx 5e-3 (1.1 and 1.0 m are whole numbers of spacings), so the two
+// runs differ only in the order of the sums. Measured: L1 errors equal to 1.5e-12
+// (relative), no particle ever inside; reflected pressure -0.15 % from exact (+0.25 % at
+// 8e-3, +0.14 % at 4e-3, docs/validation.md).
+TEST(FlatWallPolygon, ReflectsTheMach9ShockExactlyAsTheMirrorWall) {
+  const std::vector<std::string> coarse{"resolution.spacing=5e-3"};
+  const auto polygon = test::run_case("cases/trap/flat_wall_reflection.toml", coarse);
+
+  std::string text = test::read_text(test::source_path("cases/trap/flat_wall_reflection.toml"));
+  const auto cut = text.find("\n[obstacles]\n"), resume = text.find("\n[output]\n");
+  ASSERT_NE(cut, std::string::npos);
+  ASSERT_NE(resume, std::string::npos);
+  text.erase(cut, resume - cut);
+  auto overrides = coarse;
+  overrides.push_back("domain.max=[1.0, 0.08]");
+  overrides.push_back("region[1].box.max=[1.0, 0.08]");
+  overrides.push_back("output.interval=0");
+  test::TempDir dir("mirror_strip");
+  const auto mirror =
+      run_scene(parse_scene_text(text, test::source_path("cases/trap/flat_wall_reflection.toml"), overrides), {dir / "run", 0, false, false});
+
+  ASSERT_EQ(polygon["status"], "completed");
+  ASSERT_EQ(mirror["status"], "completed");
+  EXPECT_EQ(polygon["steps"], mirror["steps"]);
+  for (const char* q : {"density", "velocity", "pressure", "internal_energy"}) {
+    const double a = polygon["errors"]["L1"][q].get<double>(), b = mirror["errors"]["L1"][q].get<double>();
+    EXPECT_LT(std::abs(a / b - 1.0), 1e-9) << q;
+  }
+  const auto& o = polygon["obstacles"];
+  EXPECT_EQ(o["particles_inside_max"].get<long>(), 0);
+  EXPECT_EQ(o["bounced"].get<long>(), 0);
+  EXPECT_LT(std::abs(polygon["errors"]["metrics"]["reflected_pressure_relative_error"].get<double>()), 0.01);
+}
+
+// The Mach 9.4 blast (the paper's Friedlander inflow) into the trap at dx 8e-3 until the
+// shock has crossed both arrays (0.45 ms). The surfaces hold: no particle is inside an
+// obstacle after any step. During the steps some are found just inside, at the wedges' acute
+// corners and tips, where images would fall outside the wedge and are dropped; they are put
+// back and counted. Measured: 37 of them, none deeper than 1.6e-4 m (0.02 dx), over 0.45 ms
+// (175 and 2.9e-4 m to 2 ms; docs/validation.md, "Obstacles"). The bounds are twice those.
+TEST(ShockTrap, HoldsTheMach9BlastAtCoarseResolution) {
+  const auto s = test::run_case("cases/trap/shock_trap.toml", {"resolution.spacing=8e-3", "scene.end_time=4.5e-4"});
+  ASSERT_EQ(s["status"], "completed");
+  const auto& o = s["obstacles"];
+  EXPECT_EQ(o["obstacles"].get<int>(), 12);
+  EXPECT_EQ(o["particles_inside_max"].get<long>(), 0);
+  EXPECT_LE(o["bounced"].get<long>(), 75);
+  EXPECT_LT(o["bounced_deepest_m"].get<double>(), 3.2e-4);
+  RecordProperty("bounced", std::to_string(o["bounced"].get<long>()));
+}
+
 // Air at rest around the trap (2 ms, about six sound crossings of the domain's height).
-// Measured at dx 4e-3: density 0.880 .. 1.157 at t = 0 (the fluid lattice cut by the wedges'
-// faces does not sit at the wall particles' spacing from them), 0.818 .. 1.112 at 2 ms;
-// speeds up to 35 m/s (0.09 c0, rms 5.5 m/s) that do not decay; at most 7 particles at a
-// time inside the wedges' tips, which no wall particle resolves at this spacing
-// (docs/validation.md, "Obstacles"). The bounds guard those numbers against getting worse;
-// they are not a claim that the air stays at rest.
+// Measured at dx 4e-3 with the mirror surfaces: density 0.75 .. 1.62 at t = 0 (the lattice
+// cut by the slanted faces, and the two faces' images overlapping inside the wedges near
+// their bases), 0.69 at least over the run; the largest speed 266 m/s at 12 us, 84 .. 176
+// m/s at 0.5 .. 2 ms (rms 26 .. 30 m/s, c0 = 374 m/s); energy drift 5.2 %; no particle
+// inside after a step, 0 put back (2 without the snapshots' step times). This is far noisier than the skew-gradient walls (35 m/s, docs/validation.md):
+// the bounds guard the numbers against getting worse and claim no more.
 TEST(QuiescentTrap, RunsAndItsNoiseStaysWhereItWasMeasured) {
   const auto s = test::run_case("cases/trap/quiescent_trap.toml", {});
   ASSERT_EQ(s["status"], "completed");
   const auto& o = s["obstacles"];
   EXPECT_EQ(o["obstacles"].get<int>(), 12);  // 2 arrays x 3 columns x 2 rows, wedges across y = 0 merged with their copies
-  EXPECT_EQ(o["dry_wall_particles_last"].get<long>(), 0);
-  EXPECT_LE(o["particles_inside_max"].get<long>(), 10);
-  EXPECT_GT(s["positivity"]["min_density"]["value"].get<double>(), 0.78);
-  RecordProperty("particles_inside_max", std::to_string(o["particles_inside_max"].get<long>()));
+  EXPECT_EQ(o["particles_inside_max"].get<long>(), 0);
+  EXPECT_LE(o["bounced"].get<long>(), 10);
+  EXPECT_GT(s["positivity"]["min_density"]["value"].get<double>(), 0.6);
+  EXPECT_LT(s["extremes"]["max_speed"]["value"].get<double>(), 350.0);
+  EXPECT_LT(std::abs(s["conservation"]["energy"]["relative_drift"].get<double>()), 0.08);
 }
 
 }  // namespace

@@ -157,6 +157,26 @@ TEST(SceneValidation, OpenFacesAndTheirTables) {
   EXPECT_DOUBLE_EQ(ok.wall_load.height, 0.12);
 }
 
+TEST(SceneValidation, ObstacleTreatmentAndItsKeys) {
+  const std::string trap = std::string(BLASTSPH_SOURCE_DIR) + "/cases/trap/shock_trap.toml";
+  EXPECT_EQ(parse_scene_file(trap).obstacles.treatment, ObstacleTreatment::Mirror);
+  EXPECT_EQ(parse_scene_file(trap, {"obstacles.treatment=skew_gradient", "obstacles.skew=5"}).obstacles.skew, 5.0);
+  auto issues = [&](const std::vector<std::string>& o) {
+    try {
+      parse_scene_file(trap, o);
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "scene was accepted";
+    return std::string();
+  };
+  const auto skew = issues({"obstacles.skew=5"});
+  EXPECT_NE(skew.find("obstacles.skew: only with treatment = \"skew_gradient\""), std::string::npos) << skew;
+  const auto kind = issues({"obstacles.treatment=walls"});
+  EXPECT_NE(kind.find("obstacles.treatment"), std::string::npos) << kind;
+  EXPECT_NE(kind.find("skew_gradient"), std::string::npos) << kind;
+}
+
 TEST(SceneValidation, OverridesAreValidatedLikeTheFile) {
   const Scene s = parse_scene_text(good, "good.toml", {"resolution.spacing=0.005", "region[0].density=2",
                                                        "kernel.type=cubic_spline", "viscosity.alpha=0.5"});

@@ -1,0 +1,87 @@
+#pragma once
+// Rigid obstacles by local mirror images: every fluid particle within one kernel support of
+// an obstacle gets an image across the nearest point of that obstacle's boundary, with the
+// particle's state and its velocity reflected (free slip: the normal component; no slip:
+// both). It is the box's mirror wall (boundaries/box_ghosts.hpp, Monaghan's ghost-particle
+// wall) applied face by face to a polygon, so a flat face behaves exactly as a mirror face at
+// any compression, which the fixed wall-particle lattice of Eqs. (28)-(31) cannot do
+// (docs/decisions.md, "Obstacle walls").
+//
+// The image of x across its nearest boundary point q is 2q - x: the reflection in the face's
+// line when q lies inside an edge, the point reflection in a vertex otherwise. Images that
+// would land outside the obstacle (beyond a thin wedge tip) are dropped, so no image sits
+// among the fluid. Inside a wedge thinner than two supports the images of its two faces'
+// fluid overlap, and near its base the fluid sees both: the quiescent trap's noise
+// (docs/validation.md). Concave corners of merged obstacles get one image per particle,
+// across the nearer face (docs/decisions.md).
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "boundaries/wall_geometry.hpp"
+#include "sph/particles.hpp"
+
+namespace bsph {
+
+class ObstacleMirrors {
+ public:
+  ObstacleMirrors(const WallGeometry& geometry, bool no_slip);
+
+  struct Bounce {
+    std::int64_t id = -1;
+    double time = 0.0;
+    std::array<double, 2> x{};  // where it was found inside
+    int obstacle = -1;
+  };
+
+  // Puts back outside (reflected in the nearest boundary point, normal velocity reversed)
+  // every real particle found inside an obstacle; returns how many. A working wall keeps
+  // this at zero: each one is counted (bounced(), first_bounce()) and reported.
+  std::size_t confine(Particles<2>& P, double time);
+
+  // Appends the images of the reals within `width` of an obstacle at the end of P. Their
+  // state is set by refresh() once the reals' density and pressure are solved.
+  void inject(Particles<2>& P, double width);
+  void refresh(Particles<2>& P) const;
+
+  std::size_t count() const { return source_.size(); }
+  std::uint64_t bounced() const { return bounced_; }
+  double deepest() const { return deepest_; }  // the largest depth inside at which one was found (m)
+  const Bounce& first_bounce() const { return first_; }
+
+ private:
+  struct Edge {
+    std::array<double, 2> a, b;
+  };
+  // One obstacle, or a periodic copy of one shifted by a period in y.
+  struct Shape {
+    const Obstacle* obstacle;  // in obstacles_
+    double shift;  // y of the copy minus y of the stored polygon
+    std::array<double, 2> lo, hi;
+    std::vector<Edge> edges;
+    bool contains(double x, double y) const { return obstacle->contains(x, y - shift); }
+  };
+  struct Nearest {
+    std::array<double, 2> q;
+    double d2;
+    const Edge* edge;
+  };
+  Nearest nearest(const Shape& s, double x, double y) const;
+  // The images of (x, y) within `width` of each shape, appended through emit(q, n).
+  template <class Emit>
+  void images_of(double x, double y, double width, Emit&& emit) const;
+
+  std::vector<Obstacle> obstacles_;  // a copy: the mirrors do not depend on the geometry's lifetime
+  std::vector<Shape> shapes_;
+  bool no_slip_;
+  std::size_t first_image_ = 0;
+  std::vector<std::uint32_t> source_;               // real particle each image reflects
+  std::array<std::vector<double>, 2> normal_;       // unit normal of the reflection, per image
+  std::vector<std::uint32_t> count_, offset_;       // per real, images made and where
+  std::uint64_t bounced_ = 0;
+  double deepest_ = 0.0;
+  Bounce first_;
+};
+
+}  // namespace bsph
