@@ -24,6 +24,13 @@ if e:
     print("  foam past the trap's exit at the end      %.3f" % e["fraction_end"])
 print("status: %s at t = %.3g ms" % (s["status"], s["time_reached"] * 1e3))
 PY
+# Pictures of the foam in the trap and the pressure, from the run's own ParaView state.
+if command -v xvfb-run > /dev/null && command -v pvbatch > /dev/null; then
+  scripts/pvbatch.sh "$out/state.py" --png "$out/png" --times 1e-3 2e-3 > /dev/null 2>&1 &&
+    echo "pictures at 1 and 2 ms: $out/png/ (material_*.png, pressure_*.png)" ||
+    echo "(rendering $out/state.py with pvbatch failed; the run's output is complete)"
+fi
 echo
-echo "Output of $scene is in $out/ (open $out/particles.pvd in ParaView; summary.json, wall_load.csv)."
+echo "Output of $scene is in $out/ (open $out/particles.pvd in ParaView, or run $out/state.py there;"
+echo "summary.json, wall_load.csv). Figures from runs: README, \"From a run to a figure\"."
 echo "Every row of Tables II and III: scripts/trap_tables.sh (about 10 minutes)."

@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Writes tables.csv / tables.md (and sweep.csv) of scripts/trap_tables.sh from the runs'
-summary.json files. Usage: trap_table.py OUT SPACING [SWEEP_RUN ...]"""
+summary.json files, or with --convergence the rows of several such tables side by side.
+Usage: trap_table.py OUT SPACING [SWEEP_RUN ...]
+       trap_table.py --convergence OUT DIR1 DIR2 ...   (each DIR a trap_tables.sh output)"""
 import json
 import os
 import sys
@@ -42,8 +44,43 @@ def row(name, s, base):
             fmt(fstar, "%.3f"), fmt(istar, "%.3f")]
 
 
+def mass_balance(s):
+    """(M - M0 - in + out) / M0 of a run with open faces: what the run lost or made."""
+    if s is None:
+        return "NA"
+    return fmt(s.get("open_boundaries", {}).get("mass_balance_relative"), "%.1e")
+
+
+def convergence(out, dirs):
+    """One row per approach and spacing: t_a, f*, I*, mass balance; then the paper's."""
+    md = ["| approach | spacing (m) | status | t_a (ms) | f_max (N/m) | I_w(2 ms) (N s/m) | f* | I* | mass balance |",
+          "|" + "---|" * 9]
+    lines = ["approach,spacing_m,status,t_a_ms,f_max_N_per_m,I_w_2ms_Ns_per_m,f_star,I_star,mass_balance_relative"]
+    pb = PAPER["unprotected"]
+    for name in ROWS:
+        for d in dirs:
+            spacing = open(os.path.join(d, "spacing")).read().strip() if os.path.exists(os.path.join(d, "spacing")) else d
+            s = load(d, name)
+            r = row(name, s, load(d, "unprotected"))
+            cells = [name, spacing, r[0], r[1], r[2], r[4], r[5], r[6], mass_balance(s)]
+            md.append("| " + " | ".join(cells) + " |")
+            lines.append(",".join(cells))
+        ta, fm, fi, iw = PAPER[name]
+        md.append("| " + " | ".join([name, "paper (4e-4)", "", "%.3f" % ta, "%.4g" % (fm * 1e7), "%.5g" % iw,
+                                     "%.3f" % (fm / pb[1]), "%.3f" % (iw / pb[3]), ""]) + " |")
+    os.makedirs(out, exist_ok=True)
+    open(os.path.join(out, "convergence.csv"), "w").write("\n".join(lines) + "\n")
+    open(os.path.join(out, "convergence.md"), "w").write("\n".join(md) + "\n")
+    print("\n".join(md))
+    print("wrote " + os.path.join(out, "convergence.csv") + " and convergence.md")
+
+
 def main():
+    if sys.argv[1] == "--convergence":
+        convergence(sys.argv[2], sys.argv[3:])
+        return
     out, spacing, sweep = sys.argv[1], sys.argv[2], sys.argv[3:]
+    open(os.path.join(out, "spacing"), "w").write(spacing + "\n")
     base = load(out, "unprotected")
     head = ["approach", "status", "t_a_ms", "f_max_N_per_m", "f_I_N_per_m", "I_w_2ms_Ns_per_m", "f_star", "I_star",
             "paper_t_a_ms", "paper_f_max_N_per_m", "paper_f_I_N_per_m", "paper_I_w_Ns_per_m", "paper_f_star", "paper_I_star"]

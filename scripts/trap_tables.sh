@@ -8,9 +8,12 @@
 #                   metre of width, docs/validation.md)
 #   OUT/tables.md   the same as a Markdown table
 #   OUT/sweep.csv   with --sweep: foam, L_f and the same columns for the foam + trap scenes
-# and one run directory per case.
+# and one run directory per case. With --spacings "DX1 DX2 ...", one such table per spacing
+# in OUT/dx_DX, and OUT/convergence.csv / convergence.md with every row at every spacing
+# (t_a, f_max, I_w, f*, I*, and the run's mass balance) next to the paper's.
 #
-#   scripts/trap_tables.sh [--spacing DX] [--out DIR] [--sweep] [--thicknesses "0.02 0.05 0.1 0.15 0.2"]
+#   scripts/trap_tables.sh [--spacing DX | --spacings "DX1 DX2 ..."] [--out DIR] [--sweep]
+#                          [--thicknesses "0.02 0.05 0.1 0.15 0.2"]
 #
 # Default spacing 8e-3 (six runs, about 10 minutes on 2 cores); 4e-3 takes about 8 times
 # longer. The scenes: cases/planar/{unprotected,aqueous_foam_barrier,polystyrene_foam_barrier}
@@ -20,17 +23,30 @@ cd "$(dirname "$0")/.."
 spacing=8e-3
 out=out/trap_tables
 sweep=0
+spacings=""
 thicknesses="0.02 0.05 0.1 0.15 0.2"
 while [ $# -gt 0 ]; do
   case "$1" in
     --spacing) spacing=$2; shift 2 ;;
+    --spacings) spacings=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --sweep) sweep=1; shift ;;
     --thicknesses) thicknesses=$2; shift 2 ;;
-    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "trap_tables.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
+if [ -n "$spacings" ]; then  # one table per spacing, then the rows side by side
+  dirs=()
+  extra=()
+  [ "$sweep" = 1 ] && extra=(--sweep --thicknesses "$thicknesses")
+  for dx in $spacings; do
+    "$0" --spacing "$dx" --out "$out/dx_$dx" "${extra[@]}"
+    dirs+=("$out/dx_$dx")
+  done
+  python3 scripts/trap_table.py --convergence "$out" "${dirs[@]}"
+  exit 0
+fi
 bin=build/src/blastsph
 [ -x "$bin" ] || { echo "trap_tables.sh: $bin not found; build first (scripts/build.sh)" >&2; exit 2; }
 mkdir -p "$out"

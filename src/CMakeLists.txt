@@ -4,6 +4,7 @@ add_library(blastsph_core STATIC
   materials/eos_registry.cpp
   diagnostics/riemann_exact.cpp
   diagnostics/sedov_exact.cpp
+  diagnostics/two_shock_theory.cpp
   sim/initial_conditions.cpp
   sim/make_evaluator.cpp
   sim/reference.cpp
@@ -26,10 +27,20 @@ add_library(blastsph_io STATIC
   io/scene_parser.cpp
   io/scene_writer.cpp
   io/snapshot_fields.cpp
+  io/state_script.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/state_template.inc
   io/study.cpp
   io/vtk_series_writer.cpp
   io/wall_file_reader.cpp
 )
+# The ParaView state every run writes (io/state_script.hpp) carries this template.
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/state_template.inc
+  COMMAND ${CMAKE_COMMAND} -DIN=${PROJECT_SOURCE_DIR}/paraview/state_template.py
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/state_template.inc -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/paraview/state_template.py ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding paraview/state_template.py")
+target_include_directories(blastsph_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(blastsph_io
   PUBLIC blastsph_core blastsph_toml nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
   PRIVATE VTK::IOXML VTK::CommonDataModel VTK::CommonCore)

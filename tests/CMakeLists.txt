@@ -14,8 +14,10 @@ blastsph_test(sph_tests sph/kernel_test.cpp sph/neighbour_search_test.cpp sph/de
 blastsph_test(physics_tests physics/conservation_test.cpp physics/switch_test.cpp
               physics/multimass_test.cpp)
 blastsph_test(materials_tests materials/eos_test.cpp)
-blastsph_test(boundaries_tests boundaries/skew_gradient_walls_test.cpp boundaries/obstacle_mirrors_test.cpp)
-blastsph_test(diagnostics_tests diagnostics/riemann_exact_test.cpp diagnostics/sedov_exact_test.cpp)
+blastsph_test(boundaries_tests boundaries/skew_gradient_walls_test.cpp boundaries/obstacle_mirrors_test.cpp
+              boundaries/image_exchange_return_test.cpp)
+blastsph_test(diagnostics_tests diagnostics/riemann_exact_test.cpp diagnostics/sedov_exact_test.cpp
+              diagnostics/two_shock_theory_test.cpp)
 blastsph_test(io_tests io/scene_validation_test.cpp io/cli_test.cpp)
 blastsph_test(integration_tests integration/sod_test.cpp integration/determinism_test.cpp integration/guard_test.cpp
               integration/stability_test.cpp integration/interface_test.cpp
@@ -38,6 +40,27 @@ add_test(NAME readback_run
 set_tests_properties(readback_run PROPERTIES FIXTURES_SETUP readback)
 add_test(NAME paraview_reads_vtp
          COMMAND ${PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/read_back.py ${readback_dir} 250 3
-                 velocity density pressure material id)
+                 velocity density pressure material id kind)
 set_tests_properties(paraview_reads_vtp PROPERTIES FIXTURES_REQUIRED readback TIMEOUT 120)
+# ParaView post-processing (issue 7): two tiny runs, then each run's state.py under pvbatch
+# (offscreen in xvfb) and every paraview/ script on their output.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+find_program(PVBATCH pvbatch REQUIRED)
+set(pv_dir ${CMAKE_CURRENT_BINARY_DIR}/paraview_runs)
+add_test(NAME paraview_run_trap
+         COMMAND blastsph run ${PROJECT_SOURCE_DIR}/cases/trap/aqueous_foam_trap.toml --out ${pv_dir}/aqueous_foam_trap
+                 --overwrite --quiet --set resolution.spacing=1.2e-2 --set scene.end_time=3e-4
+                 --set output.interval=1.5e-4)
+add_test(NAME paraview_run_unprotected
+         COMMAND blastsph run ${PROJECT_SOURCE_DIR}/cases/planar/unprotected_1d.toml --out ${pv_dir}/unprotected
+                 --overwrite --quiet --set resolution.spacing=8e-3)
+set_tests_properties(paraview_run_trap paraview_run_unprotected PROPERTIES FIXTURES_SETUP paraview_runs)
+add_test(NAME paraview_state_renders
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/paraview/state_renders.py ${pv_dir}/aqueous_foam_trap
+                 ${pv_dir}/state_png 2)
+add_test(NAME paraview_scripts
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/paraview/scripts_run.py ${PROJECT_SOURCE_DIR}/paraview
+                 ${pv_dir}/scripts ${pv_dir}/aqueous_foam_trap ${pv_dir}/unprotected)
+set_tests_properties(paraview_state_renders paraview_scripts PROPERTIES FIXTURES_REQUIRED paraview_runs TIMEOUT 600)
+
 add_subdirectory(geometry)

@@ -39,9 +39,12 @@ void write_walls_vtp(const std::filesystem::path& file, const WallParticles& p) 
   vtkNew<vtkIntArray> layer, obstacle;
   layer->SetName("layer"), obstacle->SetName("obstacle");
   layer->SetNumberOfTuples(n), obstacle->SetNumberOfTuples(n);
-  vtkNew<vtkUnsignedCharArray> corner;
+  vtkNew<vtkUnsignedCharArray> corner, kind;
   corner->SetName("corner");
   corner->SetNumberOfTuples(n);
+  kind->SetName("kind");  // 1 = wall, as in the solver's snapshots (0 fluid, 2 buffer)
+  kind->SetNumberOfTuples(n);
+  kind->Fill(1);
   for (vtkIdType i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     pts->SetPoint(i, p.x[k], p.y[k], 0.0);
@@ -59,6 +62,7 @@ void write_walls_vtp(const std::filesystem::path& file, const WallParticles& p) 
   pd->GetPointData()->AddArray(layer);
   pd->GetPointData()->AddArray(obstacle);
   pd->GetPointData()->AddArray(corner);
+  pd->GetPointData()->AddArray(kind);
   write(file, pd);
 }
 

@@ -140,16 +140,9 @@ void ObstacleMirrors::refresh(Particles<2>& P) const {
   for (std::size_t k = 0; k < source_.size(); ++k) {
     const std::size_t g = first_image_ + k, s = source_[k];
     P.copy_solved(g, s);
-    // Free slip: the normal component reversed (a rigid wall at rest); no slip: both.
-    const double vx = P.v[0][s], vy = P.v[1][s];
-    if (no_slip_) {
-      P.v[0][g] = -vx;
-      P.v[1][g] = -vy;
-    } else {
-      const double vn = vx * normal_[0][k] + vy * normal_[1][k];
-      P.v[0][g] = vx - 2.0 * vn * normal_[0][k];
-      P.v[1][g] = vy - 2.0 * vn * normal_[1][k];
-    }
+    const Vec<2> v = image_velocity(k, Vec<2>(P.v[0][s], P.v[1][s]));
+    P.v[0][g] = v[0];
+    P.v[1][g] = v[1];
   }
 }
 

@@ -21,6 +21,7 @@
 
 #include "boundaries/wall_geometry.hpp"
 #include "sph/particles.hpp"
+#include "sph/vec.hpp"
 
 namespace bsph {
 
@@ -46,6 +47,16 @@ class ObstacleMirrors {
   void refresh(Particles<2>& P) const;
 
   std::size_t count() const { return source_.size(); }
+  // Image k sits at entry first() + k of P and reflects the real source(k).
+  std::size_t first() const { return first_image_; }
+  std::uint32_t source(std::size_t k) const { return source_[k]; }
+  // The image's velocity from its source's: free slip reverses the normal component, no slip
+  // both. The map is its own inverse, and it keeps the speed.
+  Vec<2> image_velocity(std::size_t k, const Vec<2>& v) const {
+    if (no_slip_) return -v;
+    const Vec<2> n(normal_[0][k], normal_[1][k]);
+    return v - 2.0 * v.dot(n) * n;
+  }
   std::uint64_t bounced() const { return bounced_; }
   double deepest() const { return deepest_; }  // the largest depth inside at which one was found (m)
   const Bounce& first_bounce() const { return first_; }

@@ -19,6 +19,7 @@
 #include "io/progress_reporter.hpp"
 #include "io/run_recorder.hpp"
 #include "io/scene_writer.hpp"
+#include "io/state_script.hpp"
 #include "io/vtk_series_writer.hpp"
 #include "io/wall_load_recorder.hpp"
 #include "sim/reference.hpp"
@@ -32,7 +33,7 @@ namespace {
 
 // The files a run writes; --overwrite removes only these, never anything else in DIR.
 bool is_run_file(const std::string& name) {
-  static const std::regex pattern(R"((particles(_\d+)?\.(pvd|vtp)|summary\.json|scene\.resolved\.toml|failure\.vtp|reference\.csv|gauges\.csv|wall_load\.csv|escape\.csv)(\.tmp\.\d+)?)");
+  static const std::regex pattern(R"((particles(_\d+)?\.(pvd|vtp)|summary\.json|scene\.resolved\.toml|failure\.vtp|reference\.csv|gauges\.csv|wall_load\.csv|escape\.csv|state\.py)(\.tmp\.\d+)?)");
   return std::regex_match(name, pattern);
 }
 
@@ -308,6 +309,7 @@ json run_scene(const Scene& scene, const RunOptions& opt) {
   for (const auto& e : fs::directory_iterator(opt.out))
     if (is_run_file(e.path().filename().string())) fs::remove(e.path());
   write_file_atomic(opt.out / "scene.resolved.toml", resolved_scene_toml(scene));
+  write_file_atomic(opt.out / "state.py", state_script(scene));
   switch (scene.info.dimension) {
     case 1: return run_d<1>(scene, opt, nullptr);
     case 2: return run_d<2>(scene, opt, obstacles ? &*obstacles : nullptr);

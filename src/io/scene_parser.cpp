@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -614,9 +615,11 @@ struct Parser {
     auto t = root.table("reference");
     if (!t) return;
     const auto type =
-        t->string("type", {"none", "riemann", "wall_reflection", "noh", "sedov", "advection"}).value_or("none");
+        t->string("type", {"none", "riemann", "wall_reflection", "oblique_reflection", "noh", "sedov", "advection"})
+            .value_or("none");
     if (type == "advection") advection(*t);
-    if (type == "riemann" || type == "wall_reflection") riemann(*t, type == "wall_reflection");
+    if (type == "riemann" || type == "wall_reflection" || type == "oblique_reflection") riemann(*t, type);
+    if (type == "oblique_reflection") oblique(*t);
     if (type == "noh" || type == "sedov") radial(*t, type == "noh");
     t->finish();
   }
@@ -659,9 +662,31 @@ struct Parser {
     ref.r_max = t.required_number("r_max", Bound::positive()).value_or(1.0);
   }
 
-  void riemann(TableReader& t, bool wall) {
+  // The incident shock of a regular reflection from a ramp: where the ramp starts, its angle,
+  // and the bands of distance from it in which the reflected shock is found.
+  void oblique(TableReader& t) {
     auto& ref = s.reference;
-    ref.kind = wall ? ReferenceSpec::Kind::WallReflection : ReferenceSpec::Kind::Riemann;
+    if (D != 2) t.issue("type", "oblique_reflection is planar (dimension = 2)");
+    if (ref.right.velocity != 0.0) t.issue("right", "oblique_reflection needs the gas ahead of the shock at rest");
+    if (ref.gas_left.p_inf != 0.0 || ref.gas_left.covolume != 0.0)
+      t.issue("type", "oblique_reflection's two-shock theory needs an ideal gas behind the incident shock");
+    if (auto f = t.numbers("wedge_foot", 2)) ref.wedge_foot = {(*f)[0], (*f)[1]};
+    else t.missing("wedge_foot", "[x, y] of the ramp's foot, where the incident shock first meets it (m)");
+    const Bound angle{0.0, 90.0, true, true};
+    ref.wedge_angle = t.required_number("wedge_angle", angle).value_or(45.0) * std::numbers::pi / 180.0;
+    const double dx = s.spacing;
+    ref.bands = {4.0 * dx, 16.0 * dx};
+    if (auto b = t.numbers("bands", 2)) {
+      if (!((*b)[0] > 0.0 && (*b)[1] > (*b)[0])) t.issue("bands", "expected [n_lo, n_hi] with 0 < n_lo < n_hi (m from the ramp)");
+      ref.bands = {(*b)[0], (*b)[1]};
+    }
+  }
+
+  void riemann(TableReader& t, const std::string& type) {
+    auto& ref = s.reference;
+    const bool wall = type == "wall_reflection";
+    ref.kind = wall ? ReferenceSpec::Kind::WallReflection
+                    : type == "oblique_reflection" ? ReferenceSpec::Kind::ObliqueReflection : ReferenceSpec::Kind::Riemann;
     if (wall) {
       const double hi = s.domain.max.empty() ? 0.0 : s.domain.max[0];
       ref.wall_x = t.number_or("wall_x", hi);

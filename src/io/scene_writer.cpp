@@ -1,5 +1,6 @@
 #include "io/scene_writer.hpp"
 
+#include <numbers>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -164,8 +165,12 @@ std::string resolved_scene_toml(const Scene& s) {
     case ReferenceSpec::Kind::None: root.insert("reference", toml::table{{"type", "none"}}); break;
     case ReferenceSpec::Kind::Advection: root.insert("reference", toml::table{{"type", "advection"}}); break;
     case ReferenceSpec::Kind::Riemann:
-    case ReferenceSpec::Kind::WallReflection: {
-      toml::table t{{"type", r.kind == ReferenceSpec::Kind::Riemann ? "riemann" : "wall_reflection"},
+    case ReferenceSpec::Kind::WallReflection:
+    case ReferenceSpec::Kind::ObliqueReflection: {
+      const char* type = r.kind == ReferenceSpec::Kind::Riemann         ? "riemann"
+                         : r.kind == ReferenceSpec::Kind::WallReflection ? "wall_reflection"
+                                                                         : "oblique_reflection";
+      toml::table t{{"type", type},
                     {"x0", r.x0},
                     {"left", state(r.left)},
                     {"right", state(r.right)},
@@ -177,6 +182,11 @@ std::string resolved_scene_toml(const Scene& s) {
                     {"covolume_right", r.gas_right.covolume},
                     {"window", numbers({r.window[0], r.window[1]})}};
       if (r.kind == ReferenceSpec::Kind::WallReflection) t.insert("wall_x", r.wall_x);
+      if (r.kind == ReferenceSpec::Kind::ObliqueReflection) {
+        t.insert("wedge_foot", numbers({r.wedge_foot[0], r.wedge_foot[1]}));
+        t.insert("wedge_angle", r.wedge_angle * 180.0 / std::numbers::pi);
+        t.insert("bands", numbers({r.bands[0], r.bands[1]}));
+      }
       root.insert("reference", std::move(t));
       break;
     }

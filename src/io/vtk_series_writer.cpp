@@ -14,6 +14,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -30,19 +31,20 @@ VtkSeriesWriter<D>::VtkSeriesWriter(std::filesystem::path dir, std::vector<std::
 template <int D>
 void VtkSeriesWriter<D>::on_snapshot(const Particles<D>& P, const StepInfo& info) {
   const std::string name = fmt::format("particles_{:05d}.vtp", entries_.size());
-  write_vtp(P, info.time, dir_ / name);
+  // The open faces' buffer particles of the last evaluation follow the reals in P.
+  const std::size_t buffers = info.eval ? std::min(info.eval->buffers, P.size() - P.n_real) : 0;
+  write_vtp(P, info.time, dir_ / name, nullptr, buffers);
   entries_.push_back({info.time, name});
   write_pvd();
 }
 
 namespace {
 
-template <int D>
-vtkNew<vtkDoubleArray> scalar(const char* name, const Particles<D>& P, const std::vector<double>& src) {
+vtkNew<vtkDoubleArray> scalar(const char* name, vtkIdType n, const std::vector<double>& src) {
   vtkNew<vtkDoubleArray> a;
   a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(P.n_real));
-  for (std::size_t i = 0; i < P.n_real; ++i) a->SetValue(static_cast<vtkIdType>(i), src[i]);
+  a->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, src[static_cast<std::size_t>(i)]);
   return a;
 }
 
@@ -50,8 +52,9 @@ vtkNew<vtkDoubleArray> scalar(const char* name, const Particles<D>& P, const std
 
 template <int D>
 void VtkSeriesWriter<D>::write_vtp(const Particles<D>& P, double time, const std::filesystem::path& file,
-                                   const std::vector<std::uint8_t>* flags) const {
-  const auto n = static_cast<vtkIdType>(P.n_real);
+                                   const std::vector<std::uint8_t>* flags, std::size_t buffers) const {
+  const auto n_real = static_cast<vtkIdType>(P.n_real);
+  const auto n = static_cast<vtkIdType>(P.n_real + buffers);
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
   pts->SetNumberOfPoints(n);
@@ -83,24 +86,24 @@ void VtkSeriesWriter<D>::write_vtp(const Particles<D>& P, double time, const std
         a->SetTuple(i, v);
       }
       pd->AddArray(a);
-    } else if (f == "density") pd->AddArray(scalar("density", P, P.rho));
-    else if (f == "pressure") pd->AddArray(scalar("pressure", P, P.p));
-    else if (f == "internal_energy") pd->AddArray(scalar("internal_energy", P, P.u));
-    else if (f == "sound_speed") pd->AddArray(scalar("sound_speed", P, P.c));
-    else if (f == "smoothing_length") pd->AddArray(scalar("smoothing_length", P, P.h));
-    else if (f == "mass") pd->AddArray(scalar("mass", P, P.m));
-    else if (f == "omega") pd->AddArray(scalar("omega", P, P.omega));
+    } else if (f == "density") pd->AddArray(scalar("density", n, P.rho));
+    else if (f == "pressure") pd->AddArray(scalar("pressure", n, P.p));
+    else if (f == "internal_energy") pd->AddArray(scalar("internal_energy", n, P.u));
+    else if (f == "sound_speed") pd->AddArray(scalar("sound_speed", n, P.c));
+    else if (f == "smoothing_length") pd->AddArray(scalar("smoothing_length", n, P.h));
+    else if (f == "mass") pd->AddArray(scalar("mass", n, P.m));
+    else if (f == "omega") pd->AddArray(scalar("omega", n, P.omega));
     else if (f == "volume") {
-      auto a = scalar("volume", P, P.n);
+      auto a = scalar("volume", n, P.n);
       for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, 1.0 / P.n[i]);
       pd->AddArray(a);
     } else if (f == "alpha" || f == "kappa") {
       const std::vector<double>& src = f == "alpha" ? P.alpha : P.kappa;
       if (!src.empty()) {
-        pd->AddArray(scalar(f.c_str(), P, src));
+        pd->AddArray(scalar(f.c_str(), n, src));
       } else {
         const auto it = constants_.find(f);
-        auto a = scalar(f.c_str(), P, P.h);
+        auto a = scalar(f.c_str(), n, P.h);
         a->Fill(it == constants_.end() ? 0.0 : it->second);
         pd->AddArray(a);
       }
@@ -122,11 +125,19 @@ void VtkSeriesWriter<D>::write_vtp(const Particles<D>& P, double time, const std
     for (const auto& info : snapshot_fields())
       if (info.name == f) units->InsertNextValue(f + " [" + info.unit + "]");
   }
+  {  // which particles are the fluid and which an open face's buffer, for ParaView's filters
+    vtkNew<vtkUnsignedCharArray> a;
+    a->SetName("kind");
+    a->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, i < n_real ? 0 : 2);
+    pd->AddArray(a);
+    units->InsertNextValue("kind [0 fluid, 1 wall, 2 buffer]");
+  }
   if (flags) {
     vtkNew<vtkUnsignedCharArray> a;
     a->SetName("fault");
     a->SetNumberOfTuples(n);
-    for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, (*flags)[i]);
+    for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, i < n_real ? (*flags)[static_cast<std::size_t>(i)] : 0);
     pd->AddArray(a);
   }
   // ParaView takes the time of a lone .vtp from a field array named TimeValue.

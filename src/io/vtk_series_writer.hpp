@@ -26,9 +26,10 @@ class VtkSeriesWriter final : public RunObserver<D> {
   };
   const std::vector<Entry>& entries() const { return entries_; }
 
-  // Writes one snapshot file (also used for the flagged failure snapshot).
+  // Writes one snapshot file (also used for the flagged failure snapshot): the reals, then
+  // the `buffers` entries that follow them in P (open faces' buffer particles, kind 2).
   void write_vtp(const Particles<D>& P, double time, const std::filesystem::path& file,
-                 const std::vector<std::uint8_t>* flags = nullptr) const;
+                 const std::vector<std::uint8_t>* flags = nullptr, std::size_t buffers = 0) const;
 
  private:
   void write_pvd() const;

@@ -35,7 +35,7 @@ struct MultimassCorrection {
 
   template <int D>
   void pair(const SelfData<D>& s, const PairData<D>& pr, const FieldView<D>& f, Accum<D>& acc) const {
-    if (f.solid && f.solid[pr.j]) return;  // an obstacle's wall particle has no mass to trade
+    if (f.solid && f.solid[pr.j]) return;  // a wall or buffer particle: its mass is not the fluid's to trade
     const double mj = f.m[pr.j];
     const double dm = s.m - mj;
     if (dm == 0.0 || pr.vdx >= 0.0) return;  // equal masses, or receding (Eq. 24)
@@ -47,17 +47,27 @@ struct MultimassCorrection {
     const double psi = w * w / (pr.vij.squaredNorm() + (eps_psi * vsig) * (eps_psi * vsig) + 1e-6 * cbar * cbar);  // Eq. (25)
     const double Q = psi * (0.5 * (s.m + mj) / rhobar) * vsig * (pr.gbar * pr.r);  // xhat . gradbar W = gbar r
     const double phi = Q * dm;                                                      // Eq. (23): mass into i
+    Vec<D> vj;
+    for (int d = 0; d < D; ++d) vj[d] = f.v[d][pr.j];
+    receive(s, phi, vj, f.u[pr.j], acc);
+  }
+
+  // What `phi` of mass into s (out of it when negative) from a partner of velocity v and
+  // specific internal energy u brings along in this form. pair() uses it for its own
+  // partner; an obstacle's mirror images use it to hand back to their source what they traded
+  // (boundaries/image_exchange_return.hpp).
+  template <int D>
+  void receive(const SelfData<D>& s, double phi, const Vec<D>& v, double u, Accum<D>& acc) const {
     acc.dmdt += phi;
     const double k = phi * s.inv_m;
     if constexpr (Form == MultimassForm::Conservative) {
-      if (phi <= 0.0) return;  // i is the donor: its v and u stay as they are
-      acc.a -= k * pr.vij;     // v_j - v_i = -v_ij
-      acc.dudt += k * (f.u[pr.j] - s.u + 0.5 * pr.vij.squaredNorm());
+      if (phi <= 0.0) return;  // s is the donor: its v and u stay as they are
+      const Vec<D> dv = v - s.v;
+      acc.a += k * dv;
+      acc.dudt += k * (u - s.u + 0.5 * dv.squaredNorm());
     } else {
-      Vec<D> vj;
-      for (int d = 0; d < D; ++d) vj[d] = f.v[d][pr.j];
-      acc.a += k * vj;  // Eq. (26)
-      acc.dudt += k * (0.5 * vj.squaredNorm() + f.u[pr.j]);  // Eq. (27)
+      acc.a += k * v;                                  // Eq. (26)
+      acc.dudt += k * (0.5 * v.squaredNorm() + u);     // Eq. (27)
     }
   }
 };

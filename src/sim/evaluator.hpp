@@ -28,6 +28,7 @@ struct EvalReport {
   std::size_t ghosts = 0;
   std::size_t reflected = 0;  // particles that crossed a mirror wall and were bounced back
   std::size_t dry_walls = 0;  // obstacle wall particles with no fluid within reach
+  std::size_t buffers = 0;    // open faces' buffer particles, the first entries after the reals
   std::optional<ParticleFault> fault;
 };
 

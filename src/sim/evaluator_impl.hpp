@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "boundaries/image_exchange_return.hpp"
 #include "sim/evaluator.hpp"
 #include "sph/cell_grid.hpp"
 #include "sph/pair_loop.hpp"
@@ -50,7 +51,11 @@ class EvaluatorImpl final : public Evaluator<D> {
     for (int attempt = 0;; ++attempt) {
       try {
         ghosts_.build(P, width, [&](Particles<D>& Q) {
-          if (open) open->inject(Q, ctx.time);
+          if (open) {
+            const std::size_t before = Q.size();
+            open->inject(Q, ctx.time);
+            rep.buffers = Q.size() - before;
+          }
           if constexpr (D == 2) {
             if (this->walls_) this->walls_->inject(Q);
             if (this->mirrors_) this->mirrors_->inject(Q, width);
@@ -106,8 +111,14 @@ class EvaluatorImpl final : public Evaluator<D> {
       wall_unit_.resize(P.n_real);
       split = {wall_mask_.data(), w->axis, wall_a_.data(), wall_unit_.data()};
     }
-    const NeighbourWeights weights = nu_.empty() ? NeighbourWeights{} : NeighbourWeights{nu_.data(), solid_.data()};
+    const std::uint8_t* no_mass = nu_.empty() ? nullptr : solid_.data();
+    if constexpr (with_mass)
+      if (rep.buffers > 0) no_mass = prescribed_mass(P, rep.buffers, no_mass);
+    const NeighbourWeights weights{nu_.empty() ? nullptr : nu_.data(), no_mass};
     PairLoop<D, K, Terms...>::run(P, grid_, cache_, wide_, f.a, f.dudt, f.dmdt, terms_, split, weights);
+    if constexpr (D == 2 && with_mass)
+      if (auto* mirrors = this->mirrors_)
+        std::apply([&](const auto&... t) { (return_image_exchange(t, P, f, *mirrors), ...); }, terms_);
     if (auto* w = this->wall_) (ctx.stage == Stage::Half ? w->at_half : w->at_full) = w->load(P.m, wall_a_, wall_unit_, P.n_real);
     std::apply([&](auto&... t) { (complete(t, ctx, P), ...); }, terms_);
     return rep;
@@ -122,6 +133,26 @@ class EvaluatorImpl final : public Evaluator<D> {
       const double rate = -elapsed * P.dndt[i] / (D * P.n[i]);
       P.h[i] *= std::exp(std::clamp(rate, -0.5, 0.5));
     }
+  }
+
+  // The open faces' buffer particles (the first `buffers` entries after the reals) and their
+  // periodic copies hold a prescribed mass, so mass-exchanging terms trade none with them, as
+  // with the obstacles' wall particles in `solid` (docs/decisions.md, "Mass at open faces").
+  const std::uint8_t* prescribed_mass(const Particles<D>& P, std::size_t buffers, const std::uint8_t* solid) {
+    const std::size_t n = P.n_real, total = P.size();
+    no_mass_.assign(total, 0);
+    if (solid) std::copy(solid, solid + total, no_mass_.begin());
+    const auto& src = ghosts_.sources();  // an injected entry is its own source
+    for (std::size_t k = n; k < total; ++k)
+      if (src[k - n] >= n && src[k - n] < n + buffers) no_mass_[k] = 1;
+    return no_mass_.data();
+  }
+
+  // Mass traded with mirror images goes back to their sources (boundaries/image_exchange_return.hpp).
+  template <class T>
+  void return_image_exchange(const T& term, const Particles<D>& P, Derivatives<D>& f, const ObstacleMirrors& mirrors) {
+    if constexpr (D == 2 && exchanges_mass<T>())
+      image_return_.template apply<K>(P, grid_, cache_, mirrors, ghosts_.sources(), term, f.a, f.dudt, f.dmdt);
   }
 
   // With obstacles: which entries are fluid (reals and their images) and which are wall
@@ -209,7 +240,9 @@ class EvaluatorImpl final : public Evaluator<D> {
   std::vector<std::uint8_t> wall_mask_;
   std::vector<std::uint8_t> fluid_, solid_;  // per entry, with obstacles only
   std::vector<double> nu_;                   // per entry, with obstacles only
+  std::vector<std::uint8_t> no_mass_;        // per entry, with mass exchange and open faces only
   std::vector<double> wall_a_, wall_unit_;
+  ImageExchangeReturn image_return_;  // with the multimass correction and mirror obstacles only
   mutable std::vector<std::uint8_t> bad_;
   long full_evaluations_ = 0;
 };

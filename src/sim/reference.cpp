@@ -4,12 +4,14 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <numbers>
 #include <vector>
 
 #include "diagnostics/front_position.hpp"
 #include "diagnostics/noh_exact.hpp"
 #include "diagnostics/riemann_exact.hpp"
 #include "diagnostics/sedov_exact.hpp"
+#include "diagnostics/two_shock_theory.hpp"
 
 namespace bsph {
 namespace {
@@ -176,6 +178,90 @@ ReferenceResult wall_reflection(const ReferenceSpec& ref, const Particles<D>& P,
   return r;
 }
 
+// A planar shock (the Riemann problem's right shock) meeting a ramp: two-shock theory's
+// reflected shock angle and state (diagnostics/two_shock_theory.hpp) against the run's.
+// In the ramp's frame (s along it from the foot, n away from it) the reflected shock leaves
+// the reflection point s_R at omega to the ramp, s_ref(n) = s_R - n / tan(omega). In each
+// band of n one spacing thick, the particles between the foot and the incident shock give
+// the pressure against s; the reflected shock is where that first rises through halfway
+// between the states on its two sides, looking back from the incident shock. A straight
+// line through those points gives the measured angle (and where it meets the ramp).
+template <int D>
+ReferenceResult oblique_reflection(const ReferenceSpec& ref, const Particles<D>& P, double t, double spacing) {
+  ReferenceResult r;
+  r.kind = "oblique_reflection";
+  const auto incident = solver_of(ref);
+  const auto& s1 = incident.star();
+  const double S = incident.right_wave_speed();
+  const double th = ref.wedge_angle, c = std::cos(th), sn = std::sin(th);
+  const double x_s = ref.x0 + S * t, s_R = (x_s - ref.wedge_foot[0]) / c;
+  const auto theory = regular_reflection(ref.gas_left.gamma, S, s1.rho_right, s1.u, s1.p, th);
+  constexpr double deg = 180.0 / std::numbers::pi;
+  r.metrics["wedge_angle_deg"] = th * deg;
+  r.metrics["incident_shock_speed"] = S;
+  r.metrics["reflection_point_s_exact"] = s_R;
+  if (!theory) {
+    r.metrics["regular_reflection_possible"] = 0.0;  // a Mach reflection: nothing to compare
+    return r;
+  }
+  r.metrics["regular_reflection_possible"] = 1.0;
+  r.metrics["reflected_angle_deg_exact"] = theory->wall_angle * deg;
+  r.metrics["deflection_deg_exact"] = theory->deflection * deg;
+  r.metrics["reflected_pressure_exact"] = theory->pressure;
+  if constexpr (D == 2) {
+    if (!(s_R > 0.0)) return r;
+    const double p1 = s1.p, p2 = theory->pressure, half = 0.5 * (p1 + p2);
+    const double tan_w = std::tan(theory->wall_angle);
+    std::vector<double> ns, ss, p_behind;
+    for (double n = ref.bands[0]; n <= ref.bands[1] + 1e-12; n += spacing) {
+      const double s_inc = s_R + n * sn / c;                  // the incident shock at this n
+      const double s_lo = std::max(0.0, s_R - 3.0 * n / tan_w);  // well behind the reflected one
+      std::vector<std::pair<double, double>> band;
+      for (std::size_t i = 0; i < P.n_real; ++i) {
+        const double dx = P.x[0][i] - ref.wedge_foot[0], dy = P.x[1][i] - ref.wedge_foot[1];
+        const double si = dx * c + dy * sn, ni = -dx * sn + dy * c;
+        if (std::abs(ni - n) <= 0.5 * spacing && si >= s_lo && si <= s_inc - 3.0 * spacing) band.emplace_back(si, P.p[i]);
+      }
+      // Looking back from the incident shock (largest s), the first rise through `half`.
+      const auto found = front_position(band, half, spacing, +1);
+      if (!found) continue;
+      ns.push_back(n);
+      ss.push_back(*found);
+      for (const auto& [si, pi] : band)
+        if (si < *found - 4.0 * spacing && si > *found - 8.0 * spacing) p_behind.push_back(pi);
+    }
+    r.samples = ns.size();
+    if (ns.size() >= 3) {
+      // Least squares s = a + b n.
+      double mn = 0.0, ms = 0.0;
+      for (std::size_t k = 0; k < ns.size(); ++k) {
+        mn += ns[k];
+        ms += ss[k];
+      }
+      mn /= ns.size();
+      ms /= ns.size();
+      double snn = 0.0, sns = 0.0;
+      for (std::size_t k = 0; k < ns.size(); ++k) {
+        snn += (ns[k] - mn) * (ns[k] - mn);
+        sns += (ns[k] - mn) * (ss[k] - ms);
+      }
+      const double b = sns / snn, a = ms - b * mn;
+      const double omega = std::atan2(1.0, -b) * deg;
+      r.metrics["reflected_angle_deg"] = omega;
+      r.metrics["reflected_angle_error_deg"] = omega - theory->wall_angle * deg;
+      r.metrics["reflection_point_s"] = a;
+      r.metrics["reflection_point_s_error_in_spacings"] = (a - s_R) / spacing;
+    }
+    if (!p_behind.empty()) {
+      std::nth_element(p_behind.begin(), p_behind.begin() + p_behind.size() / 2, p_behind.end());
+      const double pm = p_behind[p_behind.size() / 2];
+      r.metrics["reflected_pressure"] = pm;
+      r.metrics["reflected_pressure_relative_error"] = (pm - p2) / p2;
+    }
+  }
+  return r;
+}
+
 template <int D>
 double radius_of(const Particles<D>& P, std::size_t i, const std::vector<double>& c) {
   double r2 = 0.0;
@@ -299,6 +385,7 @@ std::optional<ReferenceResult> evaluate_reference(const ReferenceSpec& ref, cons
     case ReferenceSpec::Kind::None: return std::nullopt;
     case ReferenceSpec::Kind::Riemann: return riemann_problem(ref, P, time, spacing);
     case ReferenceSpec::Kind::WallReflection: return wall_reflection(ref, P, time, spacing);
+    case ReferenceSpec::Kind::ObliqueReflection: return oblique_reflection(ref, P, time, spacing);
     case ReferenceSpec::Kind::Noh: return noh_implosion(ref, P, time, spacing);
     case ReferenceSpec::Kind::Sedov: return sedov_blast(ref, P, time, spacing);
     case ReferenceSpec::Kind::Advection:

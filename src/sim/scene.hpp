@@ -122,7 +122,7 @@ struct GasSpec {
 };
 
 struct ReferenceSpec {
-  enum class Kind { None, Riemann, WallReflection, Noh, Sedov, Advection } kind = Kind::None;
+  enum class Kind { None, Riemann, WallReflection, ObliqueReflection, Noh, Sedov, Advection } kind = Kind::None;
   // Advection: the initial regions translated at `velocity` through a periodic box (every
   // region must move at that velocity); the L1 norms cover the whole box.
   std::vector<double> velocity;
@@ -135,6 +135,12 @@ struct ReferenceSpec {
   GasSpec gas_left, gas_right;
   double wall_x = 0.0;
   std::array<double, 2> window{};  // x range the L1 norms cover
+  // ObliqueReflection: the Riemann problem's right shock meeting a ramp that starts at
+  // wedge_foot and rises at wedge_angle (rad); the reflected shock is found in bands of
+  // distance [n_lo, n_hi] from the ramp (diagnostics/two_shock_theory.hpp).
+  std::array<double, 2> wedge_foot{};
+  double wedge_angle = 0.0;
+  std::array<double, 2> bands{};
   // Noh (implosion at `speed` towards `center`) and Sedov (blast of `energy`, the whole
   // blast's energy per unit depth in 2D, at `center`): radial profiles out to r_max.
   double gamma = 5.0 / 3.0;

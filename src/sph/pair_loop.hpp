@@ -76,8 +76,9 @@ struct FieldView {
   std::array<const double*, D> v;
   const double *m, *rho, *u, *p, *c, *n, *pv2o;
   const double *alpha, *kappa, *divv;
-  // Obstacle wall and virtual particles (null in scenes without obstacles): they carry an
-  // extrapolated state, not mass of their own, so terms that exchange mass skip them.
+  // Entries that trade no mass (null when there are none): obstacles' wall and virtual
+  // particles carry an extrapolated state, open faces' buffer particles a prescribed one;
+  // terms that exchange mass skip them.
   const std::uint8_t* solid = nullptr;
 };
 
@@ -163,6 +164,44 @@ FieldView<D> field_view(const Particles<D>& P, const PairCache& cache, const std
   return view;
 }
 
+// Particle i as the pair terms read it.
+template <int D>
+inline SelfData<D> self_data(const Particles<D>& P, const PairCache& cache, std::size_t i) {
+  SelfData<D> s;
+  s.i = static_cast<std::uint32_t>(i);
+  for (int d = 0; d < D; ++d) s.v[d] = P.v[d][i];
+  s.h = P.h[i];
+  s.m = P.m[i];
+  s.inv_m = 1.0 / s.m;
+  s.rho = P.rho[i];
+  s.u = P.u[i];
+  s.p = P.p[i];
+  s.c = P.c[i];
+  s.n = P.n[i];
+  s.pv2o = cache.pv2o[i];
+  s.ih = cache.ih[i];
+  s.wn = cache.wn[i];
+  return s;
+}
+
+// The pair (i, j) at separation dx = x_i - x_j (r2 = |dx|^2 > 0), j's velocity from the view.
+template <class K, int D>
+inline PairData<D> pair_data(const SelfData<D>& s, double gn_i, std::uint32_t j, const Vec<D>& dx, double r2,
+                             const FieldView<D>& view, const double* gn, const double* ih) {
+  PairData<D> pr;
+  pr.j = j;
+  pr.dx = dx;
+  pr.r = std::sqrt(r2);
+  pr.inv_r = 1.0 / pr.r;
+  for (int d = 0; d < D; ++d) pr.vij[d] = s.v[d] - view.v[d][j];
+  pr.vdx = pr.vij.dot(dx);
+  // df_over_q vanishes beyond the support, so no range test is needed here.
+  pr.gi = gn_i * K::df_over_q(pr.r * s.ih);
+  pr.gj = gn[j] * K::df_over_q(pr.r * ih[j]);
+  pr.gbar = 0.5 * (pr.gi + pr.gj);
+  return pr;
+}
+
 template <int D, class K, class... Terms>
 struct PairLoop {
   // Evaluates dv/dt and du/dt of the real particles into a, dudt; stores dn/dt into P.dndt.
@@ -194,24 +233,9 @@ struct PairLoop {
     constexpr auto all = std::index_sequence_for<Terms...>{};
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < Q.n_real; ++i) {
-      SelfData<D> s;
-      s.i = static_cast<std::uint32_t>(i);
+      const SelfData<D> s = self_data(Q, cache, i);
       Vec<D> xi;
-      for (int d = 0; d < D; ++d) {
-        xi[d] = Q.x[d][i];
-        s.v[d] = Q.v[d][i];
-      }
-      s.h = Q.h[i];
-      s.m = Q.m[i];
-      s.inv_m = 1.0 / s.m;
-      s.rho = Q.rho[i];
-      s.u = Q.u[i];
-      s.p = Q.p[i];
-      s.c = Q.c[i];
-      s.n = Q.n[i];
-      s.pv2o = cache.pv2o[i];
-      s.ih = ih[i];
-      s.wn = cache.wn[i];
+      for (int d = 0; d < D; ++d) xi[d] = Q.x[d][i];
       const double gn_i = gn[i];
       const double reach_i2 = (K::support * s.h) * (K::support * s.h);
       Accum<D> acc;
@@ -223,17 +247,7 @@ struct PairLoop {
         const double hj = hh[j];
         const double reach_j2 = (K::support * hj) * (K::support * hj);
         if (r2 >= reach_i2 && r2 >= reach_j2) return;
-        PairData<D> pr;
-        pr.j = j;
-        pr.dx = dx;
-        pr.r = std::sqrt(r2);
-        pr.inv_r = 1.0 / pr.r;
-        for (int d = 0; d < D; ++d) pr.vij[d] = s.v[d] - view.v[d][j];
-        pr.vdx = pr.vij.dot(dx);
-        // df_over_q vanishes beyond the support, so no range test is needed here.
-        pr.gi = gn_i * K::df_over_q(pr.r * s.ih);
-        pr.gj = gn[j] * K::df_over_q(pr.r * ih[j]);
-        pr.gbar = 0.5 * (pr.gi + pr.gj);
+        const PairData<D> pr = pair_data<K>(s, gn_i, j, dx, r2, view, gn, ih);
         const double a_before = acc.a[split.axis];
         bool weighted = false;
         if constexpr (Weighted) weighted = nu[j] != 1.0;

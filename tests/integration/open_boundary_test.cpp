@@ -174,5 +174,16 @@ TEST(PlanarBaseCase, TwoDimensionalRunAgreesWithTheOneDimensional) {
   EXPECT_LT(std::abs(s2["open_boundaries"]["mass_balance_relative"].get<double>()), 1e-12);
 }
 
+// The multimass correction trades no mass with the inflow buffer's particles, whose mass is
+// prescribed: once the foam's mass differences spread through the air back to x_min, those
+// trades leaked mass out of the run's balance. Measured on the polystyrene barrier in 1D at dx
+// 1.2e-2: -1.5e-6 before, and in 2D -1.1e-2 (1.2e-2), -5.7e-3 (6e-3); the aqueous foam + trap
+// -6.6e-2 (docs/validation.md). The bound is the round-off bound of the tests above.
+TEST(OpenBoundary, MultimassTradesNoMassWithTheInflowBuffer) {
+  const auto s = run_case("cases/planar/polystyrene_foam_barrier_1d.toml", {"resolution.spacing=1.2e-2"});
+  ASSERT_EQ(s["status"], "completed");
+  EXPECT_LT(std::abs(s["open_boundaries"]["mass_balance_relative"].get<double>()), 1e-12);
+}
+
 }  // namespace
 }  // namespace bsph

@@ -63,6 +63,24 @@ TEST(ShockTrap, HoldsTheMach9BlastAtCoarseResolution) {
   RecordProperty("bounced", std::to_string(o["bounced"].get<long>()));
 }
 
+// Regular reflection of a Mach 2 shock from a 60 degree ramp (cases/trap/oblique_wedge.toml)
+// against two-shock theory: omega = 19.79 deg between the reflected shock and the ramp.
+// Measured over the same 12-36 mm from the ramp: 20.04 deg at dx 4e-3, 19.93 at 2e-3, 19.52
+// at 1e-3 (errors +0.25, +0.14, -0.27 deg: within the finder's scatter, no trend); the
+// pressure behind it -5.6, -4.6, -4.2 % from theory (docs/validation.md). The bounds are
+// twice the 4e-3 errors.
+TEST(ObliqueWedge, ReflectedShockAngleFollowsTwoShockTheory) {
+  const auto s = test::run_case("cases/trap/oblique_wedge.toml", {"resolution.spacing=4e-3", "output.interval=0"});
+  ASSERT_EQ(s["status"], "completed");
+  const auto& m = s["errors"]["metrics"];
+  ASSERT_EQ(m["regular_reflection_possible"].get<double>(), 1.0);
+  EXPECT_NEAR(m["reflected_angle_deg_exact"].get<double>(), 19.79, 0.01);
+  EXPECT_LT(std::abs(m["reflected_angle_error_deg"].get<double>()), 0.5);
+  EXPECT_LT(std::abs(m["reflected_pressure_relative_error"].get<double>()), 0.11);
+  EXPECT_GE(s["errors"]["samples"].get<int>(), 6);
+  EXPECT_EQ(s["obstacles"]["particles_inside_max"].get<long>(), 0);
+}
+
 // Air at rest around the trap (2 ms, about six sound crossings of the domain's height).
 // Measured at dx 4e-3 with the mirror surfaces: density 0.75 .. 1.62 at t = 0 (the lattice
 // cut by the slanted faces, and the two faces' images overlapping inside the wedges near

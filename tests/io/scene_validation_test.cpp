@@ -177,6 +177,28 @@ TEST(SceneValidation, ObstacleTreatmentAndItsKeys) {
   EXPECT_NE(kind.find("skew_gradient"), std::string::npos) << kind;
 }
 
+TEST(SceneValidation, ObliqueReflectionReferenceKeys) {
+  const std::string wedge = std::string(BLASTSPH_SOURCE_DIR) + "/cases/trap/oblique_wedge.toml";
+  const Scene s = parse_scene_file(wedge);
+  EXPECT_EQ(s.reference.kind, ReferenceSpec::Kind::ObliqueReflection);
+  EXPECT_NEAR(s.reference.wedge_angle, 60.0 * 3.14159265358979 / 180.0, 1e-12);
+  auto issues = [&](const std::vector<std::string>& o) {
+    try {
+      parse_scene_file(wedge, o);
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "scene was accepted";
+    return std::string();
+  };
+  const auto steep = issues({"reference.wedge_angle=90"});
+  EXPECT_NE(steep.find("reference.wedge_angle: expected a number in (0, 90)"), std::string::npos) << steep;
+  const auto bands = issues({"reference.bands=[0.03, 0.01]"});
+  EXPECT_NE(bands.find("reference.bands: expected [n_lo, n_hi]"), std::string::npos) << bands;
+  const auto moving = issues({"reference.right={density=1.0, pressure=1e5, velocity=10.0}"});
+  EXPECT_NE(moving.find("gas ahead of the shock at rest"), std::string::npos) << moving;
+}
+
 TEST(SceneValidation, OverridesAreValidatedLikeTheFile) {
   const Scene s = parse_scene_text(good, "good.toml", {"resolution.spacing=0.005", "region[0].density=2",
                                                        "kernel.type=cubic_spline", "viscosity.alpha=0.5"});
