@@ -52,6 +52,17 @@ std::string issues_of(const std::string& text, const std::vector<std::string>& o
   return "";
 }
 
+// The same for a shipped scene file with overrides.
+std::string issues_of_file(const std::string& path, const std::vector<std::string>& overrides) {
+  try {
+    parse_scene_file(path, overrides);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "scene was accepted";
+  return "";
+}
+
 TEST(SceneValidation, GoodSceneParses) {
   const Scene s = parse_scene_text(good, "good.toml");
   EXPECT_EQ(s.info.dimension, 1);
@@ -161,15 +172,7 @@ TEST(SceneValidation, ObstacleTreatmentAndItsKeys) {
   const std::string trap = std::string(BLASTSPH_SOURCE_DIR) + "/cases/trap/shock_trap.toml";
   EXPECT_EQ(parse_scene_file(trap).obstacles.treatment, ObstacleTreatment::Mirror);
   EXPECT_EQ(parse_scene_file(trap, {"obstacles.treatment=skew_gradient", "obstacles.skew=5"}).obstacles.skew, 5.0);
-  auto issues = [&](const std::vector<std::string>& o) {
-    try {
-      parse_scene_file(trap, o);
-    } catch (const SceneError& e) {
-      return std::string(e.what());
-    }
-    ADD_FAILURE() << "scene was accepted";
-    return std::string();
-  };
+  auto issues = [&](const std::vector<std::string>& o) { return issues_of_file(trap, o); };
   const auto skew = issues({"obstacles.skew=5"});
   EXPECT_NE(skew.find("obstacles.skew: only with treatment = \"skew_gradient\""), std::string::npos) << skew;
   const auto kind = issues({"obstacles.treatment=walls"});
@@ -182,15 +185,7 @@ TEST(SceneValidation, ObliqueReflectionReferenceKeys) {
   const Scene s = parse_scene_file(wedge);
   EXPECT_EQ(s.reference.kind, ReferenceSpec::Kind::ObliqueReflection);
   EXPECT_NEAR(s.reference.wedge_angle, 60.0 * 3.14159265358979 / 180.0, 1e-12);
-  auto issues = [&](const std::vector<std::string>& o) {
-    try {
-      parse_scene_file(wedge, o);
-    } catch (const SceneError& e) {
-      return std::string(e.what());
-    }
-    ADD_FAILURE() << "scene was accepted";
-    return std::string();
-  };
+  auto issues = [&](const std::vector<std::string>& o) { return issues_of_file(wedge, o); };
   const auto steep = issues({"reference.wedge_angle=90"});
   EXPECT_NE(steep.find("reference.wedge_angle: expected a number in (0, 90)"), std::string::npos) << steep;
   const auto bands = issues({"reference.bands=[0.03, 0.01]"});
