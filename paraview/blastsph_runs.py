@@ -76,3 +76,11 @@ def write_csv(path, header, rows):
         w.writerow(header)
         w.writerows(rows)
     print("wrote " + path)
+
+
+def finish(fig, args, title, header, rows):
+    """Titles a history plot (--title or `title`), writes its PNG and, with --csv, its lines."""
+    fig.suptitle(args.title or title)
+    save(fig, args.png)
+    if args.csv:
+        write_csv(args.csv, header, rows)

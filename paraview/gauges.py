@@ -44,10 +44,7 @@ def main(argv=None):
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("time [ms]")
     axes[0, 0].legend(fontsize=8)
-    fig.suptitle(args.title or "gauge pressure")
-    br.save(fig, args.png)
-    if args.csv:
-        br.write_csv(args.csv, ["run", "gauge", "time_s", "pressure_Pa"], rows)
+    br.finish(fig, args, "gauge pressure", ["run", "gauge", "time_s", "pressure_Pa"], rows)
 
 
 if __name__ == "__main__":

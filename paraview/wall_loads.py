@@ -40,10 +40,7 @@ def main(argv=None):
     for a in (af, ai):
         a.grid(alpha=0.3)
     af.legend(fontsize=8)
-    fig.suptitle(args.title or "wall load")
-    br.save(fig, args.png)
-    if args.csv:
-        br.write_csv(args.csv, ["run", "time_s", "force_N_per_m", "impulse_Ns_per_m"], rows)
+    br.finish(fig, args, "wall load", ["run", "time_s", "force_N_per_m", "impulse_Ns_per_m"], rows)
 
 
 if __name__ == "__main__":
