@@ -17,14 +17,20 @@ blastsph_test(materials_tests materials/eos_test.cpp)
 blastsph_test(boundaries_tests boundaries/skew_gradient_walls_test.cpp boundaries/obstacle_mirrors_test.cpp
               boundaries/image_exchange_return_test.cpp)
 blastsph_test(diagnostics_tests diagnostics/riemann_exact_test.cpp diagnostics/sedov_exact_test.cpp
-              diagnostics/two_shock_theory_test.cpp)
+              diagnostics/two_shock_theory_test.cpp diagnostics/stillness_test.cpp)
 blastsph_test(io_tests io/scene_validation_test.cpp io/cli_test.cpp)
 blastsph_test(integration_tests integration/sod_test.cpp integration/determinism_test.cpp integration/guard_test.cpp
               integration/stability_test.cpp integration/interface_test.cpp
               integration/gauge_test.cpp integration/open_boundary_test.cpp integration/trap_test.cpp)
 add_dependencies(integration_tests blastsph)
+# Long studies: ctest label "long", left out of CI (scripts/test.sh); README says how to run them.
+add_executable(long_tests long/quiescent_trap_long_test.cpp)
+target_link_libraries(long_tests PRIVATE blastsph_io GTest::gtest_main)
+target_include_directories(long_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+gtest_discover_tests(long_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3600 LABELS long)
+add_dependencies(long_tests blastsph)
 
-foreach(t sph_tests physics_tests materials_tests boundaries_tests diagnostics_tests io_tests integration_tests)
+foreach(t sph_tests physics_tests materials_tests boundaries_tests diagnostics_tests io_tests integration_tests long_tests)
   target_compile_definitions(${t} PRIVATE BLASTSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                           BLASTSPH_BINARY="$<TARGET_FILE:blastsph>")
 endforeach()

@@ -14,6 +14,7 @@
 #include "io/atomic_file.hpp"
 #include "diagnostics/material_escape.hpp"
 #include "diagnostics/obstacle_penetration.hpp"
+#include "diagnostics/stillness.hpp"
 #include "io/gauge_recorder.hpp"
 #include "io/obstacle_loader.hpp"
 #include "io/progress_reporter.hpp"
@@ -33,7 +34,7 @@ namespace {
 
 // The files a run writes; --overwrite removes only these, never anything else in DIR.
 bool is_run_file(const std::string& name) {
-  static const std::regex pattern(R"((particles(_\d+)?\.(pvd|vtp)|summary\.json|scene\.resolved\.toml|failure\.vtp|reference\.csv|gauges\.csv|wall_load\.csv|escape\.csv|state\.py)(\.tmp\.\d+)?)");
+  static const std::regex pattern(R"((particles(_\d+)?\.(pvd|vtp)|summary\.json|scene\.resolved\.toml|failure\.vtp|reference\.csv|gauges\.csv|wall_load\.csv|escape\.csv|stillness\.csv|state\.py)(\.tmp\.\d+)?)");
   return std::regex_match(name, pattern);
 }
 
@@ -133,6 +134,11 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
     escape = std::make_unique<MaterialEscape<D>>(mat, scene.escape.x);
     driver.add_observer(escape.get());
   }
+  std::unique_ptr<Stillness<D>> stillness;
+  if (scene.stillness.enabled) {
+    stillness = std::make_unique<Stillness<D>>(scene.stillness.late_from);
+    driver.add_observer(stillness.get());
+  }
 
   json summary;
   summary["blastsph_version"] = BLASTSPH_VERSION;
@@ -228,6 +234,16 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
     write_file_atomic(opt.out / "escape.csv", escape->csv());
     summary["escape"] = {{"material", scene.escape.material}, {"x", scene.escape.x}, {"particles", escape->initial()},
                          {"fraction_end", escape->last()}, {"fraction_max", escape->peak()}, {"history", "escape.csv"}};
+  }
+  if (stillness) {
+    write_file_atomic(opt.out / "stillness.csv", stillness->csv());
+    auto measure = [&](const auto& m) {
+      return json{{"max", m.max}, {"max_time", m.max_time}, {"late_mean", stillness->late_mean(m)}};
+    };
+    summary["stillness"] = {{"late_from", stillness->late_from()},
+                            {"rms_speed", measure(stillness->rms_speed())},
+                            {"density_spread", measure(stillness->density_spread())},
+                            {"history", "stillness.csv"}};
   }
   if (wall_load) {  // also after a failure, up to it
     write_file_atomic(opt.out / "wall_load.csv", wall_load->csv());

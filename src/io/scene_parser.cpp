@@ -546,6 +546,18 @@ struct Parser {
     t->finish();
   }
 
+  // [stillness]: how still a fluid at rest stays (the quiescent trap).
+  void stillness_table(TableReader& root) {
+    auto t = root.table("stillness");
+    if (!t) return;
+    s.stillness.enabled = true;
+    const double end = s.info.end_time;
+    s.stillness.late_from = t->number_or("from", 0.5 * end, Bound::non_negative());
+    if (end > 0.0 && s.stillness.late_from >= end)
+      t->issue("from", fmt::format("expected a time before the end time ({} s)", end));
+    t->finish();
+  }
+
   // [[gauge]]: named points where the pressure is recorded every step (gauges.csv).
   void gauges(TableReader& root) {
     for (auto& t : root.tables("gauge")) {
@@ -799,6 +811,7 @@ Scene parse_table(toml::table& doc, const std::string& source, const std::vector
     p.wall_load_table(root);
     p.obstacles_table(root);
     p.escape_table(root);
+    p.stillness_table(root);
     p.output_table(root);
     p.reference_table(root);
     root.finish();

@@ -157,6 +157,7 @@ std::string resolved_scene_toml(const Scene& s) {
     root.insert("obstacles", std::move(t));
   }
   if (s.escape.enabled) root.insert("escape", toml::table{{"material", s.escape.material}, {"x", s.escape.x}});
+  if (s.stillness.enabled) root.insert("stillness", toml::table{{"from", s.stillness.late_from}});
   toml::array fields;
   for (const auto& f : s.output.fields) fields.push_back(f);
   root.insert("output", toml::table{{"interval", s.output.interval}, {"fields", std::move(fields)}});

@@ -191,6 +191,13 @@ struct EscapeSpec {
   double x = 0.0;  // m
 };
 
+// How still a fluid at rest stays (diagnostics/stillness.hpp): rms speed and density spread
+// every step, with their time averages from late_from to the end.
+struct StillnessSpec {
+  bool enabled = false;
+  double late_from = 0.0;  // s
+};
+
 // A pressure gauge: the kernel-interpolated pressure at a fixed point, every step.
 struct GaugeSpec {
   std::string name;
@@ -219,6 +226,7 @@ struct Scene {
   WallLoadSpec wall_load;
   ObstaclesSpec obstacles;
   EscapeSpec escape;
+  StillnessSpec stillness;
   ReferenceSpec reference;
 };
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "support/quiescent_ratios.hpp"
 #include "support/scene_run.hpp"
 
 namespace bsph {
@@ -85,9 +86,10 @@ TEST(ObliqueWedge, ReflectedShockAngleFollowsTwoShockTheory) {
 // Measured at dx 4e-3 with the mirror surfaces: density 0.75 .. 1.62 at t = 0 (the lattice
 // cut by the slanted faces, and the two faces' images overlapping inside the wedges near
 // their bases), 0.69 at least over the run; the largest speed 266 m/s at 12 us, 84 .. 176
-// m/s at 0.5 .. 2 ms (rms 26 .. 30 m/s, c0 = 374 m/s); energy drift 5.2 %; no particle
-// inside after a step, 0 put back (2 without the snapshots' step times). This is far noisier than the skew-gradient walls (35 m/s, docs/validation.md):
-// the bounds guard the numbers against getting worse and claim no more.
+// m/s at 0.5 .. 2 ms; mass-weighted rms speed 28.9 m/s and density spread 0.052 averaged
+// over 1 .. 2 ms ([stillness]; c0 = 374 m/s); energy drift 5.2 %; no particle inside after
+// a step, 0 put back (2 without the snapshots' step times). The bounds guard these numbers
+// against getting worse; that the noise is a discretisation error is the next test's.
 TEST(QuiescentTrap, RunsAndItsNoiseStaysWhereItWasMeasured) {
   const auto s = test::run_case("cases/trap/quiescent_trap.toml", {});
   ASSERT_EQ(s["status"], "completed");
@@ -98,6 +100,22 @@ TEST(QuiescentTrap, RunsAndItsNoiseStaysWhereItWasMeasured) {
   EXPECT_GT(s["positivity"]["min_density"]["value"].get<double>(), 0.6);
   EXPECT_LT(s["extremes"]["max_speed"]["value"].get<double>(), 350.0);
   EXPECT_LT(std::abs(s["conservation"]["energy"]["relative_drift"].get<double>()), 0.08);
+  EXPECT_LT(s["stillness"]["rms_speed"]["late_mean"].get<double>(), 35.0);
+  EXPECT_LT(s["stillness"]["density_spread"]["late_mean"].get<double>(), 0.065);
+}
+
+// The noise of air at rest around the trap is a discretisation error: it falls with the
+// spacing. Measured (late means over 1 .. 2 ms; docs/validation.md, "Obstacles"):
+//   dx      rms speed   density spread   energy drift   wall s (2 threads)
+//   8e-3    39.1 m/s    0.053            9.2 %          1.6
+//   4e-3    28.9 m/s    0.052            5.2 %          6.9
+//   2e-3    13.8 m/s    0.029            1.85 %         46
+//   1e-3    6.9 m/s     0.018            0.68 %         307 (ctest -L long)
+// The bounds and why: tests/support/quiescent_ratios.hpp. 8e-3 is left out: there a wedge's
+// base is five spacings wide, little more than one support. 2e-3 against 1e-3 is
+// tests/long/quiescent_trap_long_test.cpp.
+TEST(QuiescentTrap, NoiseFallsWithTheSpacing) {
+  test::expect_quiescent_noise_halves("4e-3", "2e-3");
 }
 
 }  // namespace

@@ -97,6 +97,14 @@ TEST(SceneValidation, OutOfRangeValue) {
   EXPECT_NE(d.find("scene.dimension: expected an integer in [1, 2], got the integer 3"), std::string::npos) << d;
 }
 
+TEST(SceneValidation, StillnessAveragesStartBeforeTheEnd) {
+  const auto e = issues_of(good + "\n[stillness]\nfrom = 0.1\n");
+  EXPECT_NE(e.find("bad.toml:26:8: stillness.from: expected a time before the end time (0.1 s)"), std::string::npos) << e;
+  const Scene s = parse_scene_text(good + "\n[stillness]\n", "good.toml", {});
+  EXPECT_TRUE(s.stillness.enabled);
+  EXPECT_DOUBLE_EQ(s.stillness.late_from, 0.05);  // half the end time
+}
+
 TEST(SceneValidation, RegionOutsideTheDomain) {
   const auto e = issues_of(with("box = { min = [0.0], max = [1.0] }", "box = { min = [0.0], max = [1.5] }"));
   EXPECT_NE(e.find("bad.toml:21:28: region[0].box.max: region outside the domain"), std::string::npos) << e;
