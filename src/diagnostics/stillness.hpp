@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "diagnostics/conservation.hpp"
 #include "sim/run_observer.hpp"
 
 namespace bsph {
@@ -50,18 +51,15 @@ class Stillness final : public RunObserver<D> {
 
  private:
   void record(const Particles<D>& P, double t, double dt) {
-    double mass = 0.0, mv2 = 0.0, mrho = 0.0, mrho2 = 0.0;
+    const Totals<D> sums = totals(P);  // the mass and kinetic energy conservation reports
+    if (!(sums.mass > 0.0)) return;
+    double mrho = 0.0, mrho2 = 0.0;
     for (std::size_t i = 0; i < P.n_real; ++i) {
-      double v2 = 0.0;
-      for (int d = 0; d < D; ++d) v2 += P.v[d][i] * P.v[d][i];
-      mass += P.m[i];
-      mv2 += P.m[i] * v2;
       mrho += P.m[i] * P.rho[i];
       mrho2 += P.m[i] * P.rho[i] * P.rho[i];
     }
-    if (!(mass > 0.0)) return;
-    const double speed = std::sqrt(mv2 / mass), mean = mrho / mass;
-    const double spread = std::sqrt(std::max(0.0, mrho2 / mass - mean * mean)) / mean;
+    const double speed = std::sqrt(2.0 * sums.kinetic / sums.mass), mean = mrho / sums.mass;
+    const double spread = std::sqrt(std::max(0.0, mrho2 / sums.mass - mean * mean)) / mean;
     // The part of the step after late_from counts towards the late averages, with the step's
     // end value (the rectangle rule; the steps are many and short).
     const double late_dt = std::clamp(t - late_from_, 0.0, dt);
