@@ -63,6 +63,7 @@ class BoxGhosts {
   BoxDomain<D> box_;
   std::vector<std::uint32_t> source_;      // real particle each ghost images
   std::vector<std::int8_t> mirror_face_;   // 2 axis + side of the mirror it is an image across, or -1
+  std::vector<std::uint8_t> flips_;        // the axes it is reflected along (bit d: axis d)
 };
 
 template <int D>
@@ -110,6 +111,8 @@ void BoxGhosts<D>::add_ghost(Particles<D>& P, std::size_t from, int axis, double
   source_.push_back(from < P.n_real ? static_cast<std::uint32_t>(from) : source_[from - P.n_real]);  // a buffer's is itself
   // A periodic copy of a wall image is still pushed by that wall.
   mirror_face_.push_back(face >= 0 || from < P.n_real ? face : mirror_face_[from - P.n_real]);
+  const std::uint8_t inherited = from < P.n_real ? 0 : flips_[from - P.n_real];
+  flips_.push_back(static_cast<std::uint8_t>(inherited ^ (flip ? 1u << axis : 0u)));
 }
 
 template <int D>
@@ -118,10 +121,12 @@ void BoxGhosts<D>::build(Particles<D>& P, double width, Inject&& inject) {
   P.resize(P.n_real);
   source_.clear();
   mirror_face_.clear();
+  flips_.clear();
   inject(P);
   for (std::size_t g = P.n_real; g < P.size(); ++g) {  // buffer particles are their own source
     source_.push_back(static_cast<std::uint32_t>(g));
     mirror_face_.push_back(-1);
+    flips_.push_back(0);
   }
   for (int d = 0; d < D; ++d) {
     const double lo = box_.lo[d], hi = box_.hi[d], L = hi - lo;
@@ -157,9 +162,10 @@ void BoxGhosts<D>::refresh_state(Particles<D>& P) const {
     const std::size_t g = n0 + k, s = source_[k];
     P.copy_solved(g, s);
     // A real's image took its velocity when it was made; a neighbour-only particle (an
-    // obstacle's wall particle) gets its velocity only after the density stage.
+    // obstacle's wall particle) gets its velocity only after the density stage, reflected
+    // along every axis its ghost is (both at a corner of two mirror faces).
     if (s >= n0)
-      for (int d = 0; d < D; ++d) P.v[d][g] = (mirror_face_[k] >= 0 && mirror_face_[k] / 2 == d) ? -P.v[d][s] : P.v[d][s];
+      for (int d = 0; d < D; ++d) P.v[d][g] = (flips_[k] & (1u << d)) ? -P.v[d][s] : P.v[d][s];
   }
 }
 

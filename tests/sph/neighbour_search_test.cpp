@@ -143,5 +143,38 @@ TEST(NeighbourSearch, NarrowPeriodicBoxGetsSeveralImages) {
   EXPECT_GT(far_images, 0u);
 }
 
+// An injected entry (an obstacle's image, a wall particle) takes its velocity only after the
+// ghosts are made; refresh_state gives its ghosts that velocity reflected along each mirror
+// they are across, both components at the corner of two.
+TEST(BoxGhosts, AnInjectedEntrysCornerGhostIsReflectedAlongBothAxes) {
+  BoxDomain<2> box;
+  box.lo = {0.0, 0.0};
+  box.hi = {1.0, 1.0};
+  box.face = {{{FaceKind::Mirror, FaceKind::Mirror}, {FaceKind::Mirror, FaceKind::Mirror}}};
+  Particles<2> P;
+  P.resize(1);
+  P.n_real = 1;
+  P.x[0][0] = P.x[1][0] = 0.5;
+  BoxGhosts<2> ghosts(box);
+  ghosts.build(P, 0.1, [](Particles<2>& Q) {
+    const std::size_t k = Q.size();
+    Q.resize(k + 1);
+    Q.x[0][k] = 0.02;
+    Q.x[1][k] = 0.03;
+  });
+  ASSERT_EQ(P.size(), 5u);  // the real, the entry, its ghosts across x = 0, y = 0 and the corner
+  P.v[0][1] = 1.0;
+  P.v[1][1] = 2.0;
+  ghosts.refresh_state(P);
+  int seen = 0;
+  for (std::size_t g = 2; g < P.size(); ++g) {
+    const double sx = P.x[0][g] < 0.0 ? -1.0 : 1.0, sy = P.x[1][g] < 0.0 ? -1.0 : 1.0;
+    EXPECT_EQ(P.v[0][g], sx * 1.0) << "ghost at " << P.x[0][g] << ", " << P.x[1][g];
+    EXPECT_EQ(P.v[1][g], sy * 2.0) << "ghost at " << P.x[0][g] << ", " << P.x[1][g];
+    seen += sx < 0.0 && sy < 0.0;
+  }
+  EXPECT_EQ(seen, 1);
+}
+
 }  // namespace
 }  // namespace bsph
