@@ -1,6 +1,7 @@
 # The numerical core and its pieces: header templates plus the compiled parts.
 add_library(blastsph_core STATIC
   boundaries/obstacle_mirrors.cpp
+  boundaries/obstacle_put_back.cpp
   materials/eos_registry.cpp
   diagnostics/riemann_exact.cpp
   diagnostics/sedov_exact.cpp

@@ -56,6 +56,15 @@ void print_run_report(const nlohmann::json& s, const std::filesystem::path& out)
     fmt::print("  conservation drift: mass {:.2e}, momentum {:.2e}, energy {:.2e}\n",
                c["mass"]["relative_drift"].get<double>(), c["momentum"]["relative_drift"].get<double>(),
                c["energy"]["relative_drift"].get<double>());
+  if (s.contains("obstacles") && s["obstacles"].contains("bounced")) {
+    // Slips at tips and corners that a holding surface survives, or a leak: docs/validation.md
+    // gives the counts of runs that hold and of one that does not.
+    const auto& o = s["obstacles"];
+    fmt::print("  obstacles ({}): {} particles found inside during a step and put back (deepest {:.2g} m), "
+               "{} inside after a step at most\n",
+               o["treatment"].get<std::string>(), o["bounced"].get<long>(), o["bounced_deepest_m"].get<double>(),
+               o["particles_inside_max"].get<long>());
+  }
   fmt::print("  output: {} ({} snapshots; open it in ParaView)\n", (out / "particles.pvd").string(),
              s["snapshots"].get<long>());
   fmt::print("          {}, {}\n", (out / "summary.json").string(), (out / "scene.resolved.toml").string());

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "boundaries/obstacle_put_back.hpp"
 #include "boundaries/wall_geometry.hpp"
 #include "sph/particles.hpp"
 #include "sph/vec.hpp"
@@ -29,17 +30,11 @@ class ObstacleMirrors {
  public:
   ObstacleMirrors(const WallGeometry& geometry, bool no_slip);
 
-  struct Bounce {
-    std::int64_t id = -1;
-    double time = 0.0;
-    std::array<double, 2> x{};  // where it was found inside
-    int obstacle = -1;
-  };
-
-  // Puts back outside (reflected in the nearest boundary point, normal velocity reversed)
-  // every real particle found inside an obstacle; returns how many. A working wall keeps
-  // this at zero: each one is counted (bounced(), first_bounce()) and reported.
-  std::size_t confine(Particles<2>& P, double time);
+  // Puts back outside every real particle found inside an obstacle (boundaries/
+  // obstacle_put_back.hpp); returns how many. A working wall keeps this at zero: each one is
+  // counted (put_back()) and reported.
+  std::size_t confine(Particles<2>& P, double time) { return put_back_.confine(P, time); }
+  const ObstaclePutBack& put_back() const { return put_back_; }
 
   // Appends the images of the reals within `width` of an obstacle at the end of P. Their
   // state is set by refresh() once the reals' density and pressure are solved.
@@ -57,42 +52,18 @@ class ObstacleMirrors {
     const Vec<2> n(normal_[0][k], normal_[1][k]);
     return v - 2.0 * v.dot(n) * n;
   }
-  std::uint64_t bounced() const { return bounced_; }
-  double deepest() const { return deepest_; }  // the largest depth inside at which one was found (m)
-  const Bounce& first_bounce() const { return first_; }
 
  private:
-  struct Edge {
-    std::array<double, 2> a, b;
-  };
-  // One obstacle, or a periodic copy of one shifted by a period in y.
-  struct Shape {
-    const Obstacle* obstacle;  // in obstacles_
-    double shift;  // y of the copy minus y of the stored polygon
-    std::array<double, 2> lo, hi;
-    std::vector<Edge> edges;
-    bool contains(double x, double y) const { return obstacle->contains(x, y - shift); }
-  };
-  struct Nearest {
-    std::array<double, 2> q;
-    double d2;
-    const Edge* edge;
-  };
-  Nearest nearest(const Shape& s, double x, double y) const;
   // The images of (x, y) within `width` of each shape, appended through emit(q, n).
   template <class Emit>
   void images_of(double x, double y, double width, Emit&& emit) const;
 
-  std::vector<Obstacle> obstacles_;  // a copy: the mirrors do not depend on the geometry's lifetime
-  std::vector<Shape> shapes_;
+  ObstaclePutBack put_back_;  // also the obstacles' shapes and nearest points
   bool no_slip_;
   std::size_t first_image_ = 0;
   std::vector<std::uint32_t> source_;               // real particle each image reflects
   std::array<std::vector<double>, 2> normal_;       // unit normal of the reflection, per image
   std::vector<std::uint32_t> count_, offset_;       // per real, images made and where
-  std::uint64_t bounced_ = 0;
-  double deepest_ = 0.0;
-  Bounce first_;
 };
 
 }  // namespace bsph

@@ -216,13 +216,15 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
       o["dry_wall_particles_last"] = info.eval ? info.eval->dry_walls : 0;
     }
     if (const auto* m = sim->mirrors.get()) {
-      // Found inside at an evaluation (half steps included) and put back: a leak the step
-      // observer alone could miss.
       o["treatment"] = "mirror";
       o["images_last"] = m->count();
-      o["bounced"] = m->bounced();
-      o["bounced_deepest_m"] = m->deepest();
-      if (const auto& b = m->first_bounce(); m->bounced() > 0)
+    }
+    // Found inside at an evaluation (half steps included) and put back: a leak the step
+    // observer alone could miss.
+    if (const ObstaclePutBack* pb = sim->mirrors ? &sim->mirrors->put_back() : sim->put_back.get()) {
+      o["bounced"] = pb->bounced();
+      o["bounced_deepest_m"] = pb->deepest();
+      if (const auto& b = pb->first_bounce(); pb->bounced() > 0)
         o["first_bounced"] = {{"particle_id", b.id}, {"time", b.time}, {"x", {b.x[0], b.x[1]}}, {"obstacle", b.obstacle}};
     }
     if (penetration->seen)

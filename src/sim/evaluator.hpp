@@ -9,6 +9,7 @@
 
 #include "boundaries/box_ghosts.hpp"
 #include "boundaries/obstacle_mirrors.hpp"
+#include "boundaries/obstacle_put_back.hpp"
 #include "boundaries/open_buffers.hpp"
 #include "boundaries/skew_gradient_walls.hpp"
 #include "diagnostics/particle_fault.hpp"
@@ -46,6 +47,8 @@ class Evaluator {
   void attach(SkewGradientWalls<D>* walls) { walls_ = walls; }
   // Or rigid obstacles by mirror images of the fluid (boundaries/obstacle_mirrors.hpp).
   void attach(ObstacleMirrors* mirrors) { mirrors_ = mirrors; }
+  // With the wall particles: the put-back of reals found inside (the mirrors have their own).
+  void attach(ObstaclePutBack* put_back) { put_back_ = put_back; }
   // Recomputes f (and the solved fields of P) at the current state. ctx.elapsed (time since
   // the last evaluation) predicts h; ctx.may_reorder allows re-sorting the particles by cell
   // (only when no integrator state is live); switches update at half steps.
@@ -56,6 +59,7 @@ class Evaluator {
   WallForceProbe* wall_ = nullptr;
   SkewGradientWalls<D>* walls_ = nullptr;
   ObstacleMirrors* mirrors_ = nullptr;
+  ObstaclePutBack* put_back_ = nullptr;
 };
 
 struct EvaluatorConfig {

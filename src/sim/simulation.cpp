@@ -121,6 +121,8 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* 
         return w;
       });
       sim->evaluator->attach(sim->obstacles.get());
+      sim->put_back = std::make_unique<ObstaclePutBack>(*obstacles);
+      sim->evaluator->attach(sim->put_back.get());
       std::size_t corners = 0;
       for (auto c : obstacles->corner) corners += c;
       sim->notes.push_back(fmt::format("obstacles: {} from {}, {} wall and {} virtual particles ({} at corners), {} slip, "

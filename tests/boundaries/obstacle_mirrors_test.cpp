@@ -136,11 +136,11 @@ TEST(ObstacleMirrors, PutsAParticleFoundInsideBackOutAndCountsIt) {
   EXPECT_NEAR(P.v[1][0], 5.0, 1e-12);
   EXPECT_EQ(P.x[1][1], 1.2);
   EXPECT_EQ(P.v[1][1], -5.0);
-  EXPECT_EQ(mirrors.bounced(), 1u);
-  EXPECT_EQ(mirrors.first_bounce().id, 100);
-  EXPECT_EQ(mirrors.first_bounce().time, 0.25);
+  EXPECT_EQ(mirrors.put_back().bounced(), 1u);
+  EXPECT_EQ(mirrors.put_back().first_bounce().id, 100);
+  EXPECT_EQ(mirrors.put_back().first_bounce().time, 0.25);
   EXPECT_EQ(mirrors.confine(P, 0.5), 0u);
-  EXPECT_EQ(mirrors.bounced(), 1u);
+  EXPECT_EQ(mirrors.put_back().bounced(), 1u);
 }
 
 }  // namespace

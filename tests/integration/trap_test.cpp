@@ -1,6 +1,7 @@
 // Scenes with rigid obstacles (cases/trap/): the solver runs blastsph-geometry at the
 // scene's spacing, drops the lattice cells the obstacles cover and makes their surfaces by
-// mirror images of the fluid (boundaries/obstacle_mirrors.hpp).
+// mirror images of the fluid (boundaries/obstacle_mirrors.hpp) or, where a test says so, by
+// the paper's skew-gradient wall particles (boundaries/skew_gradient_walls.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -116,6 +117,49 @@ TEST(QuiescentTrap, RunsAndItsNoiseStaysWhereItWasMeasured) {
 // tests/long/quiescent_trap_long_test.cpp.
 TEST(QuiescentTrap, NoiseFallsWithTheSpacing) {
   test::expect_quiescent_noise_halves("4e-3", "2e-3");
+}
+
+// The paper's skew-gradient walls (Eqs. 28-31) hold air at rest around the trap for 10 ms (31
+// sound crossings of the domain's height, 6.8 of its length), with the particles found inside
+// a wedge's tip during a step put back (boundaries/obstacle_put_back.hpp; without that up to
+// 7 sat inside the tips at once). Measured at dx 4e-3 as here (no snapshots; with one every
+// ms, which moves the step times, in brackets; docs/validation.md, "Obstacles"): mass-weighted
+// rms speed over 9 .. 10 ms 5.81 (6.27) m/s, density spread 0.0165 (0.0202), energy +0.020
+// (+0.159) %, 323 (211) put back and none inside after a step, largest speed 96 m/s. The
+// bounds are the larger of each pair with a quarter to spare (the energy's: twice), so that a
+// change that heats or stirs the air fails.
+TEST(QuiescentTrap, SkewGradientWallsHoldItAtRestForTenMilliseconds) {
+  const auto s = test::run_case("cases/trap/quiescent_trap.toml",
+                                {"obstacles.treatment=skew_gradient", "scene.end_time=1e-2", "stillness.from=9e-3",
+                                 "output.interval=1e-3"});
+  ASSERT_EQ(s["status"], "completed");
+  const auto& o = s["obstacles"];
+  EXPECT_EQ(o["treatment"], "skew_gradient");
+  EXPECT_EQ(o["particles_inside_max"].get<long>(), 0);
+  EXPECT_LE(o["bounced"].get<long>(), 400);
+  EXPECT_LT(std::abs(s["conservation"]["energy"]["relative_drift"].get<double>()), 3.2e-3);
+  EXPECT_LT(s["stillness"]["rms_speed"]["late_mean"].get<double>(), 7.8);
+  EXPECT_LT(s["stillness"]["density_spread"]["late_mean"].get<double>(), 0.025);
+  EXPECT_LT(s["extremes"]["max_speed"]["value"].get<double>(), 120.0);
+}
+
+// And its noise falls with the spacing: late means of the rms speed over 1 .. 2 ms 7.22 and
+// 5.08 m/s at 8e-3 and 4e-3 as here (ratio 0.70; 7.87, 5.05 and 3.22 m/s at 8e-3, 4e-3 and
+// 2e-3 with snapshots, ratios 0.64 and 0.64; 2.05 at 1e-3). The density spread falls slowly
+// and unevenly (0.0181, 0.0154 here; 0.0191, 0.0155, 0.0148, 0.0089 with snapshots): it sits
+// in the first two spacings from the wall particles (0.039 there at 2e-3, 0.004 beyond 16
+// mm), an error of the kernel sums next to the wall lattice, so it is bounded here, not
+// asked to fall.
+TEST(QuiescentTrap, SkewGradientNoiseFallsWithTheSpacing) {
+  auto rms = [](const char* dx) {
+    const auto s = test::run_case("cases/trap/quiescent_trap.toml",
+                                  {"obstacles.treatment=skew_gradient", std::string("resolution.spacing=") + dx});
+    EXPECT_EQ(s["obstacles"]["particles_inside_max"].get<long>(), 0) << dx;
+    EXPECT_LT(s["stillness"]["density_spread"]["late_mean"].get<double>(), 0.025) << dx;
+    return s["stillness"]["rms_speed"]["late_mean"].get<double>();
+  };
+  const double coarse = rms("8e-3"), fine = rms("4e-3");
+  EXPECT_LT(fine / coarse, 0.8) << coarse << " -> " << fine;
 }
 
 }  // namespace
