@@ -5,17 +5,24 @@
 # out/quiescent/convergence.csv, printed as a table; the source of docs/validation.md
 # ("Obstacles") and of the bounds of tests/integration/trap_test.cpp. About 6 minutes on 2
 # cores (1e-3 takes 5 of them); give other spacings as arguments: bench/quiescent_convergence.sh 4e-3 2e-3
+# and scene overrides before them, e.g. the paper's wall particles (docs/validation.md, their table):
+#   bench/quiescent_convergence.sh --set obstacles.treatment=skew_gradient 8e-3 4e-3 2e-3 1e-3
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=build/src/blastsph
 out=out/quiescent
+sets=()
+while [ $# -ge 2 ] && [ "$1" = "--set" ]; do
+  sets+=(--set "$2")
+  shift 2
+done
 spacings=("$@")
 [ ${#spacings[@]} -eq 0 ] && spacings=(8e-3 4e-3 2e-3 1e-3)
 mkdir -p "$out"
 csv="$out/convergence.csv"
 echo "spacing_m,rms_speed_m_per_s,density_spread,energy_drift,bounced,max_speed_m_per_s,wall_s" > "$csv"
 for dx in "${spacings[@]}"; do
-  "$bin" run cases/trap/quiescent_trap.toml --out "$out/dx_$dx" --overwrite --quiet --set resolution.spacing="$dx"
+  "$bin" run cases/trap/quiescent_trap.toml --out "$out/dx_$dx" --overwrite --quiet "${sets[@]}" --set resolution.spacing="$dx"
   /usr/bin/python3 - "$out/dx_$dx/summary.json" "$dx" >> "$csv" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))

@@ -130,8 +130,7 @@ TEST(QuiescentTrap, NoiseFallsWithTheSpacing) {
 // change that heats or stirs the air fails.
 TEST(QuiescentTrap, SkewGradientWallsHoldItAtRestForTenMilliseconds) {
   const auto s = test::run_case("cases/trap/quiescent_trap.toml",
-                                {"obstacles.treatment=skew_gradient", "scene.end_time=1e-2", "stillness.from=9e-3",
-                                 "output.interval=1e-3"});
+                                {"obstacles.treatment=skew_gradient", "scene.end_time=1e-2", "stillness.from=9e-3"});
   ASSERT_EQ(s["status"], "completed");
   const auto& o = s["obstacles"];
   EXPECT_EQ(o["treatment"], "skew_gradient");
