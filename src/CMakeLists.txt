@@ -2,6 +2,7 @@
 add_library(blastsph_core STATIC
   boundaries/obstacle_mirrors.cpp
   boundaries/obstacle_put_back.cpp
+  boundaries/obstacle_shapes.cpp
   materials/eos_registry.cpp
   diagnostics/riemann_exact.cpp
   diagnostics/sedov_exact.cpp

@@ -56,7 +56,7 @@ void print_run_report(const nlohmann::json& s, const std::filesystem::path& out)
     fmt::print("  conservation drift: mass {:.2e}, momentum {:.2e}, energy {:.2e}\n",
                c["mass"]["relative_drift"].get<double>(), c["momentum"]["relative_drift"].get<double>(),
                c["energy"]["relative_drift"].get<double>());
-  if (s.contains("obstacles") && s["obstacles"].contains("bounced")) {
+  if (s.contains("obstacles")) {
     // Slips at tips and corners that a holding surface survives, or a leak: docs/validation.md
     // gives the counts of runs that hold and of one that does not.
     const auto& o = s["obstacles"];

@@ -5,13 +5,13 @@
 
 namespace bsph {
 
-ObstacleMirrors::ObstacleMirrors(const WallGeometry& g, bool no_slip) : put_back_(g), no_slip_(no_slip) {}
+ObstacleMirrors::ObstacleMirrors(const WallGeometry& g, bool no_slip) : shapes_(g), no_slip_(no_slip) {}
 
 template <class Emit>
 void ObstacleMirrors::images_of(double x, double y, double width, Emit&& emit) const {
-  for (const ObstaclePutBack::Shape& s : put_back_.shapes()) {
+  for (const ObstacleShapes::Shape& s : shapes_.shapes()) {
     if (x < s.lo[0] - width || x > s.hi[0] + width || y < s.lo[1] - width || y > s.hi[1] + width) continue;
-    const ObstaclePutBack::Nearest q = put_back_.nearest(s, x, y);
+    const ObstacleShapes::Nearest q = shapes_.nearest(s, x, y);
     if (!(q.d2 < width * width) || q.d2 <= 0.0) continue;
     const double mx = 2.0 * q.q[0] - x, my = 2.0 * q.q[1] - y;
     if (!s.contains(mx, my)) continue;  // beyond a thin part: it would sit among the fluid

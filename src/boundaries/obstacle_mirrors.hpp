@@ -19,7 +19,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "boundaries/obstacle_put_back.hpp"
+#include "boundaries/obstacle_shapes.hpp"
 #include "boundaries/wall_geometry.hpp"
 #include "sph/particles.hpp"
 #include "sph/vec.hpp"
@@ -29,12 +29,6 @@ namespace bsph {
 class ObstacleMirrors {
  public:
   ObstacleMirrors(const WallGeometry& geometry, bool no_slip);
-
-  // Puts back outside every real particle found inside an obstacle (boundaries/
-  // obstacle_put_back.hpp); returns how many. A working wall keeps this at zero: each one is
-  // counted (put_back()) and reported.
-  std::size_t confine(Particles<2>& P, double time) { return put_back_.confine(P, time); }
-  const ObstaclePutBack& put_back() const { return put_back_; }
 
   // Appends the images of the reals within `width` of an obstacle at the end of P. Their
   // state is set by refresh() once the reals' density and pressure are solved.
@@ -58,7 +52,7 @@ class ObstacleMirrors {
   template <class Emit>
   void images_of(double x, double y, double width, Emit&& emit) const;
 
-  ObstaclePutBack put_back_;  // also the obstacles' shapes and nearest points
+  ObstacleShapes shapes_;
   bool no_slip_;
   std::size_t first_image_ = 0;
   std::vector<std::uint32_t> source_;               // real particle each image reflects

@@ -221,7 +221,7 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
     }
     // Found inside at an evaluation (half steps included) and put back: a leak the step
     // observer alone could miss.
-    if (const ObstaclePutBack* pb = sim->mirrors ? &sim->mirrors->put_back() : sim->put_back.get()) {
+    if (const ObstaclePutBack* pb = sim->put_back.get()) {
       o["bounced"] = pb->bounced();
       o["bounced_deepest_m"] = pb->deepest();
       if (const auto& b = pb->first_bounce(); pb->bounced() > 0)

@@ -47,7 +47,7 @@ class Evaluator {
   void attach(SkewGradientWalls<D>* walls) { walls_ = walls; }
   // Or rigid obstacles by mirror images of the fluid (boundaries/obstacle_mirrors.hpp).
   void attach(ObstacleMirrors* mirrors) { mirrors_ = mirrors; }
-  // With the wall particles: the put-back of reals found inside (the mirrors have their own).
+  // With either: the put-back of reals found inside an obstacle.
   void attach(ObstaclePutBack* put_back) { put_back_ = put_back; }
   // Recomputes f (and the solved fields of P) at the current state. ctx.elapsed (time since
   // the last evaluation) predicts h; ctx.may_reorder allows re-sorting the particles by cell

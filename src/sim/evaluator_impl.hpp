@@ -37,10 +37,8 @@ class EvaluatorImpl final : public Evaluator<D> {
     // Particles enter and leave through open faces only between steps.
     if (open && (ctx.may_reorder || ctx.first)) open->commit(P, ctx.time);
     rep.reflected = ghosts_.confine(P).reflected;
-    if constexpr (D == 2) {  // particles found inside an obstacle: put back, counted there (summary.json)
-      if (auto* mirrors = this->mirrors_) mirrors->confine(P, ctx.time);
-      if (auto* put_back = this->put_back_) put_back->confine(P, ctx.time);
-    }
+    if constexpr (D == 2)
+      if (auto* put_back = this->put_back_) put_back->confine(P, ctx.time);  // counted there (summary.json)
     if (ctx.may_reorder && cfg_.reorder_interval > 0 && ++full_evaluations_ % cfg_.reorder_interval == 0) reorder(P);
     predict_h(P, ctx.elapsed);
 

@@ -95,8 +95,13 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* 
   }
 
   // Rigid obstacles by mirror images (boundaries/obstacle_mirrors.hpp) or by the
-  // skew-gradient treatment (boundaries/skew_gradient_walls.hpp).
+  // skew-gradient treatment (boundaries/skew_gradient_walls.hpp); with either, particles
+  // found inside are put back (boundaries/obstacle_put_back.hpp).
   if constexpr (D == 2) {
+    if (scene.obstacles.enabled) {
+      sim->put_back = std::make_unique<ObstaclePutBack>(*obstacles);
+      sim->evaluator->attach(sim->put_back.get());
+    }
     if (scene.obstacles.enabled && scene.obstacles.treatment == ObstacleTreatment::Mirror) {
       sim->mirrors = std::make_unique<ObstacleMirrors>(*obstacles, scene.obstacles.no_slip);
       sim->evaluator->attach(sim->mirrors.get());
@@ -121,8 +126,6 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* 
         return w;
       });
       sim->evaluator->attach(sim->obstacles.get());
-      sim->put_back = std::make_unique<ObstaclePutBack>(*obstacles);
-      sim->evaluator->attach(sim->put_back.get());
       std::size_t corners = 0;
       for (auto c : obstacles->corner) corners += c;
       sim->notes.push_back(fmt::format("obstacles: {} from {}, {} wall and {} virtual particles ({} at corners), {} slip, "

@@ -23,7 +23,7 @@ struct Simulation {
   // Rigid obstacles, when the scene has [obstacles] (2D): one of the two treatments.
   std::unique_ptr<SkewGradientWalls<D>> obstacles;
   std::unique_ptr<ObstacleMirrors> mirrors;
-  std::unique_ptr<ObstaclePutBack> put_back;  // with the wall particles (the mirrors hold their own)
+  std::unique_ptr<ObstaclePutBack> put_back;  // with either treatment
   std::unique_ptr<Evaluator<D>> evaluator;
   DriverConfig driver;
   std::vector<LatticeNote> lattice;

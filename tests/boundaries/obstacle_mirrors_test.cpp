@@ -1,11 +1,13 @@
 // Obstacles by mirror images (boundaries/obstacle_mirrors.hpp): where each image goes, what
-// state it carries, which are dropped, and the particles put back out of an obstacle. Every
+// state it carries, which are dropped; and the particles put back out of an obstacle
+// (boundaries/obstacle_put_back.hpp, with either treatment). Every
 // expected value is the geometry worked by hand.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "boundaries/obstacle_mirrors.hpp"
+#include "boundaries/obstacle_put_back.hpp"
 
 namespace bsph {
 namespace {
@@ -125,22 +127,22 @@ TEST(ObstacleMirrors, ImagesAcrossThePeriodicCopyOfAnObstacle) {
   EXPECT_NEAR(P.x[1][1], -0.15, 1e-12);
 }
 
-TEST(ObstacleMirrors, PutsAParticleFoundInsideBackOutAndCountsIt) {
-  ObstacleMirrors mirrors(square(), false);
+TEST(ObstaclePutBack, PutsAParticleFoundInsideBackOutAndCountsIt) {
+  ObstaclePutBack put_back(square());
   // 0.02 under the top face, moving down; one outside stays as it is.
   auto P = reals({{0.4, 0.98, 1.0, -5.0}, {0.4, 1.2, 1.0, -5.0}});
-  EXPECT_EQ(mirrors.confine(P, 0.25), 1u);
+  EXPECT_EQ(put_back.confine(P, 0.25), 1u);
   EXPECT_NEAR(P.x[0][0], 0.4, 1e-15);
   EXPECT_NEAR(P.x[1][0], 1.02, 1e-15);
   EXPECT_NEAR(P.v[0][0], 1.0, 1e-12);
   EXPECT_NEAR(P.v[1][0], 5.0, 1e-12);
   EXPECT_EQ(P.x[1][1], 1.2);
   EXPECT_EQ(P.v[1][1], -5.0);
-  EXPECT_EQ(mirrors.put_back().bounced(), 1u);
-  EXPECT_EQ(mirrors.put_back().first_bounce().id, 100);
-  EXPECT_EQ(mirrors.put_back().first_bounce().time, 0.25);
-  EXPECT_EQ(mirrors.confine(P, 0.5), 0u);
-  EXPECT_EQ(mirrors.put_back().bounced(), 1u);
+  EXPECT_EQ(put_back.bounced(), 1u);
+  EXPECT_EQ(put_back.first_bounce().id, 100);
+  EXPECT_EQ(put_back.first_bounce().time, 0.25);
+  EXPECT_EQ(put_back.confine(P, 0.5), 0u);
+  EXPECT_EQ(put_back.bounced(), 1u);
 }
 
 }  // namespace
