@@ -19,6 +19,7 @@
 
 #include "io/scene_parser.hpp"
 #include "sim/simulation.hpp"
+#include "sim/step.hpp"
 
 namespace {
 
@@ -67,17 +68,18 @@ Sample run_once(const bsph::Scene& scene, int steps) {
   auto& P = sim->particles;
   bsph::Derivatives<2> f;
   bsph::PredictorCorrector<2> pc;
-  bsph::EvalReport rep = sim->evaluator->evaluate(P, f, bsph::EvalContext{bsph::Stage::Full, 0.0, 0.0, false, true});
+  bsph::first_evaluation(*sim->evaluator, P, f, 0.0);
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = cpu_seconds();
   std::uint64_t pairs = 0, passes = 0;
+  double t = 0.0;
   for (int s = 0; s < steps; ++s) {
     const double dt = bsph::choose_timestep(P, f, sim->driver.timestep).dt;
-    pc.step(P, f, dt, [&](bsph::Stage st, double el) {
-      rep = sim->evaluator->evaluate(P, f, bsph::EvalContext{st, el, 0.0, st == bsph::Stage::Full, false});
+    bsph::step_once(*sim->evaluator, pc, P, f, t, dt, [&](bsph::EvalReport&& rep) {
       pairs += rep.density.neighbours;  // pairs within 2h, self included, per evaluation
       passes += rep.density.iterations;
     });
+    t += dt;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double updates = static_cast<double>(P.n_real) * steps;

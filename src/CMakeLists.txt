@@ -1,19 +1,31 @@
 # The numerical core and its pieces: header templates plus the compiled parts.
+# The pair terms are instantiated in one file per dimension and kernel (sim/pair_forces.hpp),
+# so that a parallel build compiles them side by side.
 add_library(blastsph_core STATIC
+  boundaries/box_ghosts.cpp
+  boundaries/image_exchange_return.cpp
   boundaries/obstacle_mirrors.cpp
   boundaries/obstacle_put_back.cpp
   boundaries/obstacle_shapes.cpp
+  boundaries/open_buffers.cpp
+  boundaries/skew_gradient_walls.cpp
   materials/eos_registry.cpp
   diagnostics/riemann_exact.cpp
   diagnostics/sedov_exact.cpp
   diagnostics/two_shock_theory.cpp
+  sim/evaluator.cpp
   sim/initial_conditions.cpp
-  sim/make_evaluator.cpp
+  sim/pair_forces_cubic_spline_1d.cpp
+  sim/pair_forces_cubic_spline_2d.cpp
+  sim/pair_forces_wendland_c6_1d.cpp
+  sim/pair_forces_wendland_c6_2d.cpp
   sim/reference.cpp
+  sim/reference_errors.cpp
   sim/simulation.cpp
 )
 target_include_directories(blastsph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(blastsph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt)
+# nlohmann_json: the pieces write their own part of summary.json (header-only).
+target_link_libraries(blastsph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json)
 
 # Checked TOML access with file:line issues, shared with the geometry tool (geometry/).
 add_library(blastsph_toml STATIC io/toml_reader.cpp)
@@ -23,6 +35,7 @@ target_link_libraries(blastsph_toml PUBLIC tomlplusplus::tomlplusplus fmt::fmt)
 # Scene files, writers and the run directory (VTK, toml++, JSON live here, not in the core).
 add_library(blastsph_io STATIC
   io/atomic_file.cpp
+  io/diagnostics.cpp
   io/obstacle_loader.cpp
   io/progress_reporter.cpp
   io/run_directory.cpp

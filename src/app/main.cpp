@@ -2,7 +2,6 @@
 // 2 bad input (scene, options, output directory), 3 the run went unstable.
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -29,42 +28,15 @@ void print_scene_error(const bsph::SceneError& e) {
              e.issues().size() == 1 ? "" : "s");
 }
 
-void print_run_report(const nlohmann::json& s, const std::filesystem::path& out) {
+// The run in one line, what each of its pieces reports (io/run_directory.hpp), and where the
+// output is.
+void print_run_report(const nlohmann::json& s, const std::vector<std::string>& lines, const std::filesystem::path& out) {
   fmt::print("blastsph: {} done: {} particles, {} steps to t = {:.6g} s, wall {:.3g} s, CPU {:.3g} s, "
              "{:.3g} particle-updates/s\n",
              s["scene"]["name"].get<std::string>(), s["particles"].get<long>(), s["steps"].get<long>(),
              s["time_reached"].get<double>(), s["wall_s"].get<double>(), s["cpu_s"].get<double>(),
              s["particle_updates_per_s"].get<double>());
-  if (s.contains("errors")) {
-    static const std::map<std::string, std::string> units{
-        {"density", "kg/m^3"}, {"velocity", "m/s"}, {"pressure", "Pa"}, {"internal_energy", "J/kg"}};
-    const auto& e = s["errors"];
-    fmt::print("  L1 errors against the {} reference at t = {:.6g} s:\n", e["reference"].get<std::string>(),
-               e["time"].get<double>());
-    for (const auto& [name, value] : e["L1"].items()) {
-      const auto u = units.find(name);
-      fmt::print("    {:<16}{:.4e} {}\n", name, value.get<double>(), u == units.end() ? "" : u->second);
-    }
-    for (const auto& [name, value] : e["metrics"].items())
-      if (value.is_number()) fmt::print("    {:<40}{:.4e}\n", name, value.get<double>());
-  }
-  const auto& c = s["conservation"];
-  if (s.contains("open_boundaries"))  // an open system: only the mass balance is a check
-    fmt::print("  mass balance (M - M0 - in + out) / M0: {:.2e}; momentum and energy cross the open faces\n",
-               s["open_boundaries"]["mass_balance_relative"].get<double>());
-  else
-    fmt::print("  conservation drift: mass {:.2e}, momentum {:.2e}, energy {:.2e}\n",
-               c["mass"]["relative_drift"].get<double>(), c["momentum"]["relative_drift"].get<double>(),
-               c["energy"]["relative_drift"].get<double>());
-  if (s.contains("obstacles")) {
-    // Slips at tips and corners that a holding surface survives, or a leak: docs/validation.md
-    // gives the counts of runs that hold and of one that does not.
-    const auto& o = s["obstacles"];
-    fmt::print("  obstacles ({}): {} particles found inside during a step and put back (deepest {:.2g} m), "
-               "{} inside after a step at most\n",
-               o["treatment"].get<std::string>(), o["bounced"].get<long>(), o["bounced_deepest_m"].get<double>(),
-               o["particles_inside_max"].get<long>());
-  }
+  for (const auto& line : lines) fmt::print("{}\n", line);
   fmt::print("  output: {} ({} snapshots; open it in ParaView)\n", (out / "particles.pvd").string(),
              s["snapshots"].get<long>());
   fmt::print("          {}, {}\n", (out / "summary.json").string(), (out / "scene.resolved.toml").string());
@@ -213,8 +185,9 @@ int main(int argc, char** argv) {
     return exit_bad_input;
   }
   try {
-    const auto summary = bsph::run_scene(scene, opt);
-    print_run_report(summary, out);
+    std::vector<std::string> report;
+    const auto summary = bsph::run_scene(scene, opt, &report);
+    print_run_report(summary, report, out);
   } catch (const bsph::SceneError& e) {  // the obstacles' geometry, checked before anything is written
     print_scene_error(e);
     return exit_bad_input;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 namespace bsph {
 
 ObstacleMirrors::ObstacleMirrors(const WallGeometry& g, bool no_slip) : shapes_(g), no_slip_(no_slip) {}
@@ -62,10 +64,16 @@ void ObstacleMirrors::refresh(Particles<2>& P) const {
   for (std::size_t k = 0; k < source_.size(); ++k) {
     const std::size_t g = first_image_ + k, s = source_[k];
     P.copy_solved(g, s);
-    const Vec<2> v = image_velocity(k, Vec<2>(P.v[0][s], P.v[1][s]));
+    const Vec<2> v = reflection(k)(Vec<2>(P.v[0][s], P.v[1][s]));
     P.v[0][g] = v[0];
     P.v[1][g] = v[1];
   }
+}
+
+void ObstacleMirrors::summarize(nlohmann::json& summary, std::vector<std::string>&) const {
+  auto& o = summary["obstacles"];
+  o["treatment"] = "mirror";
+  o["images_last"] = count();
 }
 
 }  // namespace bsph

@@ -14,11 +14,17 @@
 // fluid overlap, and near its base the fluid sees both: the quiescent trap's noise
 // (docs/validation.md). Concave corners of merged obstacles get one image per particle,
 // across the nearer face (docs/decisions.md).
+//
+// As a boundary: the images are its ghosts; after the density stage they take their sources'
+// state; after the pair forces, what the multimass correction traded with them goes back to
+// their sources (boundaries/image_exchange_return.hpp).
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "boundaries/boundary.hpp"
+#include "boundaries/image_exchange_return.hpp"
 #include "boundaries/obstacle_shapes.hpp"
 #include "boundaries/wall_geometry.hpp"
 #include "sph/particles.hpp"
@@ -26,9 +32,19 @@
 
 namespace bsph {
 
-class ObstacleMirrors {
+class ObstacleMirrors final : public Boundary<2> {
  public:
   ObstacleMirrors(const WallGeometry& geometry, bool no_slip);
+
+  void add_ghosts(Particles<2>& P, GhostTable&, const GhostRequest& req, EvalReport&) override { inject(P, req.width); }
+  bool after_density(Particles<2>& P, GhostTable&, const CellGrid<2>&) override {
+    refresh(P);
+    return true;
+  }
+  void after_forces(const Particles<2>& P, Derivatives<2>& f, const ForceStage<2>& stage) override {
+    if (stage.trades) image_return_.apply(P, stage.grid, stage.cache, *this, stage.ghosts, *stage.trades, f.a, f.dudt, f.dmdt);
+  }
+  void summarize(nlohmann::json& summary, std::vector<std::string>& report) const override;
 
   // Appends the images of the reals within `width` of an obstacle at the end of P. Their
   // state is set by refresh() once the reals' density and pressure are solved.
@@ -39,13 +55,8 @@ class ObstacleMirrors {
   // Image k sits at entry first() + k of P and reflects the real source(k).
   std::size_t first() const { return first_image_; }
   std::uint32_t source(std::size_t k) const { return source_[k]; }
-  // The image's velocity from its source's: free slip reverses the normal component, no slip
-  // both. The map is its own inverse, and it keeps the speed.
-  Vec<2> image_velocity(std::size_t k, const Vec<2>& v) const {
-    if (no_slip_) return -v;
-    const Vec<2> n(normal_[0][k], normal_[1][k]);
-    return v - 2.0 * v.dot(n) * n;
-  }
+  // How image k's velocity follows from its source's (sph/mass_trades.hpp).
+  Reflection<2> reflection(std::size_t k) const { return {Vec<2>(normal_[0][k], normal_[1][k]), no_slip_}; }
 
  private:
   // The images of (x, y) within `width` of each shape, appended through emit(q, n).
@@ -58,6 +69,7 @@ class ObstacleMirrors {
   std::vector<std::uint32_t> source_;               // real particle each image reflects
   std::array<std::vector<double>, 2> normal_;       // unit normal of the reflection, per image
   std::vector<std::uint32_t> count_, offset_;       // per real, images made and where
+  ImageExchangeReturn image_return_;                // with the multimass correction only
 };
 
 }  // namespace bsph

@@ -10,15 +10,19 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "boundaries/boundary.hpp"
 #include "boundaries/obstacle_shapes.hpp"
 #include "boundaries/wall_geometry.hpp"
 #include "sph/particles.hpp"
 
 namespace bsph {
 
-class ObstaclePutBack {
+class ObstaclePutBack final : public Boundary<2> {
  public:
   explicit ObstaclePutBack(const WallGeometry& geometry);
+
+  void confine(Particles<2>& P, const EvalContext& ctx, EvalReport&) override { confine(P, ctx.time); }
+  void summarize(nlohmann::json& summary, std::vector<std::string>& report) const override;
 
   struct Bounce {
     std::int64_t id = -1;

@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "boundaries/boundary.hpp"
 #include "boundaries/inflow_profile.hpp"
 #include "materials/eos.hpp"
 #include "materials/material_table.hpp"
@@ -44,7 +45,7 @@ struct OpenBufferCounts {
 };
 
 template <int D>
-class OpenBuffers {
+class OpenBuffers final : public Boundary<D> {
  public:
   struct Config {
     bool inflow = false, outflow = false;  // at x_min, at x_max
@@ -69,6 +70,23 @@ class OpenBuffers {
     }
     mass_ = cfg.inflow_spec.rho0 * cfg.spacing * dy;
   }
+
+  // Between steps: the buffers move to the time of the state and trade particles with the
+  // fluid. Before the neighbour search: the buffer particles are appended as ghosts; with a
+  // mass-exchanging term they trade no mass (their mass is prescribed, docs/decisions.md,
+  // "Mass at open faces").
+  void after_step(Particles<D>& P, const EvalContext& ctx) override { commit(P, ctx.time); }
+  void add_ghosts(Particles<D>& P, GhostTable& ghosts, const GhostRequest& req, EvalReport& rep) override {
+    const std::size_t before = P.size();
+    inject(P, req.ctx.time);
+    rep.buffers = P.size() - before;
+    if (req.exchanges_mass && rep.buffers > 0) {
+      ghosts.ensure_no_mass(P.size());
+      std::fill(ghosts.no_mass.begin() + static_cast<std::ptrdiff_t>(before), ghosts.no_mass.end(), 1);
+    }
+  }
+  // The particles and mass that crossed the faces (summary.json "open_boundaries").
+  void summarize(nlohmann::json& summary, std::vector<std::string>& report) const override;
 
   // At a full step (and at t = 0): moves the buffers to time t and exchanges particles with
   // the fluid. No ghosts may be present.
@@ -313,5 +331,8 @@ class OpenBuffers {
   double v_face_ = 0.0;               // the fluid's mean v_x at the outflow face
   OpenBufferCounts counts_;
 };
+
+extern template class OpenBuffers<1>;
+extern template class OpenBuffers<2>;
 
 }  // namespace bsph

@@ -25,6 +25,10 @@
 //    nu = n dx^D fluid particles in every sum, n its extrapolated number density: the lattice
 //    is fixed at dx while the fluid it mirrors may be compressed.
 // Status: this does not yet hold the Mach 9.4 blast (decisions.md has the measurements).
+//
+// As a boundary: the wall and virtual particles are its ghosts, each weighing nu in the sums
+// and trading no mass; after the density stage they take Eqs. (28)-(31) from the fluid, its
+// images across the box's faces included.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -34,6 +38,7 @@
 
 #include <Eigen/Dense>
 
+#include "boundaries/boundary.hpp"
 #include "boundaries/wall_geometry.hpp"
 #include "sph/cell_grid.hpp"
 #include "sph/kernel.hpp"
@@ -58,6 +63,7 @@ struct SkewWallConfig {
   // the wall's pressure fall where the fluid's rises, and the Mach 9.4 blast then went through
   // the first array's base (docs/decisions.md, "Obstacle walls").
   bool tangential = true;
+  KernelType kernel = KernelType::WendlandC6;  // of the fluid's sums, which the walls' average uses too
 };
 
 // The state a wall or virtual particle carries into the fluid's sums.
@@ -69,7 +75,7 @@ struct WallState {
 };
 
 template <int D>
-class SkewGradientWalls {  // made for D = 2 only: obstacles are planar (Sec. IV A)
+class SkewGradientWalls final : public Boundary<D> {  // made for D = 2 only: obstacles are planar (Sec. IV A)
  public:
   // `initial(x)` gives the state of the scene's regions at a point: what a wall particle
   // carries until fluid first comes within its reach.
@@ -83,6 +89,10 @@ class SkewGradientWalls {  // made for D = 2 only: obstacles are planar (Sec. IV
   const WallGeometry& geometry() const { return geom_; }
   // The weight each particle has in the fluid's sums (see the header comment).
   double weight(std::size_t k) const { return state_[k].n * volume_; }
+
+  void add_ghosts(Particles<D>& P, GhostTable& ghosts, const GhostRequest&, EvalReport&) override;
+  bool after_density(Particles<D>& P, GhostTable& ghosts, const CellGrid<D>& grid) override;
+  void summarize(nlohmann::json& summary, std::vector<std::string>& report) const override;
 
   // Appends every wall and virtual particle, with the state of the last update, as
   // neighbour-only entries (the periodic faces image them like any particle).
@@ -127,6 +137,7 @@ class SkewGradientWalls {  // made for D = 2 only: obstacles are planar (Sec. IV
   std::vector<std::int32_t> material_;
   std::vector<WallState<D>> state_;  // per particle, as injected
   std::size_t first_ = 0, dry_count_ = 0;
+  std::vector<std::uint8_t> fluid_;  // per entry: fluid (a real or an image of one)
 };
 
 template <int D>
@@ -339,5 +350,7 @@ void SkewGradientWalls<D>::update(Particles<D>& P, const CellGrid<D>& grid, cons
     P.material[e] = st.material;
   }
 }
+
+extern template class SkewGradientWalls<2>;
 
 }  // namespace bsph

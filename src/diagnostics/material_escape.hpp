@@ -9,15 +9,18 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
-#include "sim/run_observer.hpp"
+#include "diagnostics/run_observer.hpp"
 
 namespace bsph {
 
 template <int D>
 class MaterialEscape final : public RunObserver<D> {
  public:
-  MaterialEscape(std::int32_t material, double x_exit) : material_(material), x_(x_exit) {}
+  // `name`: the material's, for the summary.
+  MaterialEscape(std::int32_t material, std::string name, double x_exit)
+      : material_(material), name_(std::move(name)), x_(x_exit) {}
 
   void on_start(const Particles<D>& P, const StepInfo& info) override {
     initial_ = count(P, false);
@@ -38,6 +41,12 @@ class MaterialEscape final : public RunObserver<D> {
     return s;
   }
 
+  void summarize(nlohmann::json& summary, std::vector<std::string>&) const override {
+    summary["escape"] = {{"material", name_}, {"x", x_}, {"particles", initial()}, {"fraction_end", last()},
+                         {"fraction_max", peak()}, {"history", "escape.csv"}};
+  }
+  std::vector<OutputFile> files() const override { return {{"escape.csv", csv()}}; }
+
  private:
   std::size_t count(const Particles<D>& P, bool passed) const {
     std::size_t n = 0;
@@ -50,6 +59,7 @@ class MaterialEscape final : public RunObserver<D> {
   }
 
   std::int32_t material_;
+  std::string name_;
   double x_;
   std::size_t initial_ = 0;
   std::vector<double> time_, share_;

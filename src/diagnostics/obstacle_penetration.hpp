@@ -6,8 +6,11 @@
 #include <array>
 #include <cstdint>
 
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
 #include "boundaries/wall_geometry.hpp"
-#include "sim/run_observer.hpp"
+#include "diagnostics/run_observer.hpp"
 
 namespace bsph {
 
@@ -35,6 +38,16 @@ class ObstaclePenetration final : public RunObserver<D> {
         first_x = {P.x[0][first], P.x[1][first]};
       }
     }
+  }
+
+  void summarize(nlohmann::json& summary, std::vector<std::string>& report) const override {
+    auto& o = summary["obstacles"];
+    o["obstacles"] = g_.obstacles.size();
+    o["geometry"] = "geometry/walls.vtp";
+    o["particles_inside_max"] = most;
+    o["particle_steps_inside"] = particle_steps;
+    if (seen) o["first_inside"] = {{"time", first_time}, {"particle_id", first_id}, {"x", {first_x[0], first_x[1]}}};
+    report.push_back(fmt::format("  obstacles: {} particles inside after a step at most", most));
   }
 
   bool seen = false;

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "diagnostics/particle_fault.hpp"
+#include "sph/particle_fault.hpp"
 #include "sph/particles.hpp"
 
 namespace bsph {

@@ -11,9 +11,10 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "diagnostics/conservation.hpp"
-#include "sim/run_observer.hpp"
+#include "diagnostics/run_observer.hpp"
 
 namespace bsph {
 
@@ -48,6 +49,17 @@ class Stillness final : public RunObserver<D> {
     for (const Row& r : rows_) s += fmt::format("{:.9g},{:.9g},{:.9g}\n", r.t, r.speed, r.spread);
     return s;
   }
+
+  void summarize(nlohmann::json& summary, std::vector<std::string>&) const override {
+    auto measure = [&](const Measure& m) {
+      return nlohmann::json{{"max", m.max}, {"max_time", m.max_time}, {"late_mean", late_mean(m)}};
+    };
+    summary["stillness"] = {{"late_from", late_from_},
+                            {"rms_speed", measure(speed_)},
+                            {"density_spread", measure(spread_)},
+                            {"history", "stillness.csv"}};
+  }
+  std::vector<OutputFile> files() const override { return {{"stillness.csv", csv()}}; }
 
  private:
   void record(const Particles<D>& P, double t, double dt) {

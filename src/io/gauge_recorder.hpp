@@ -17,7 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "diagnostics/point_interpolation.hpp"
-#include "sim/run_observer.hpp"
+#include "diagnostics/run_observer.hpp"
 #include "sim/scene.hpp"
 
 namespace bsph {
@@ -60,6 +60,9 @@ class GaugeRecorder final : public RunObserver<D> {
     }
     return out;
   }
+
+  void summarize(nlohmann::json& summary, std::vector<std::string>&) const override { summary["gauges"] = this->summary(); }
+  std::vector<OutputFile> files() const override { return {{"gauges.csv", csv()}}; }
 
   nlohmann::json summary() const {
     nlohmann::json j = nlohmann::json::object();

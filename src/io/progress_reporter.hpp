@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "sim/run_observer.hpp"
+#include "diagnostics/run_observer.hpp"
 
 namespace bsph {
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <algorithm>
 #include <regex>
 
 #include <fmt/format.h>
@@ -12,18 +13,13 @@
 #include <sys/resource.h>
 
 #include "io/atomic_file.hpp"
-#include "diagnostics/material_escape.hpp"
-#include "diagnostics/obstacle_penetration.hpp"
-#include "diagnostics/stillness.hpp"
-#include "io/gauge_recorder.hpp"
+#include "io/diagnostics.hpp"
 #include "io/obstacle_loader.hpp"
 #include "io/progress_reporter.hpp"
 #include "io/run_recorder.hpp"
 #include "io/scene_writer.hpp"
 #include "io/state_script.hpp"
 #include "io/vtk_series_writer.hpp"
-#include "io/wall_load_recorder.hpp"
-#include "sim/reference.hpp"
 #include "sim/simulation.hpp"
 
 namespace bsph {
@@ -32,10 +28,16 @@ using nlohmann::json;
 
 namespace {
 
-// The files a run writes; --overwrite removes only these, never anything else in DIR.
+// The files a run writes, its own and its diagnostics' (io/diagnostics.cpp), each possibly
+// under its temporary name; --overwrite removes only these, never anything else in DIR.
 bool is_run_file(const std::string& name) {
-  static const std::regex pattern(R"((particles(_\d+)?\.(pvd|vtp)|summary\.json|scene\.resolved\.toml|failure\.vtp|reference\.csv|gauges\.csv|wall_load\.csv|escape\.csv|stillness\.csv|state\.py)(\.tmp\.\d+)?)");
-  return std::regex_match(name, pattern);
+  static const std::regex own(R"((particles(_\d+)?\.(pvd|vtp)|summary\.json|scene\.resolved\.toml|failure\.vtp|state\.py)(\.tmp\.\d+)?)");
+  static const std::regex temp(R"((.*)\.tmp\.\d+)");
+  if (std::regex_match(name, own)) return true;
+  std::smatch m;
+  const std::string base = std::regex_match(name, m, temp) ? m[1].str() : name;
+  const auto& files = diagnostic_files();
+  return std::find(files.begin(), files.end(), base) != files.end();
 }
 
 double cpu_seconds() {
@@ -49,10 +51,6 @@ double peak_rss_mib() {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   return static_cast<double>(ru.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
-}
-
-json conservation_entry(double initial, double final, double drift) {
-  return {{"initial", initial}, {"final", final}, {"relative_drift", drift}};
 }
 
 // The failing particle in words: identity, place, the state that failed, and the range of
@@ -92,7 +90,7 @@ std::string describe_fault(const Simulation<D>& sim, const RunFailure& f) {
 }
 
 template <int D>
-json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstacles) {
+json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstacles, std::vector<std::string>* report) {
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_seconds();
   auto sim = assemble<D>(scene, obstacles);
@@ -101,44 +99,18 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
     for (double s : note.spacing) sp += fmt::format("{}{:.6g}", sp.empty() ? "" : " x ", s);
     spdlog::info("region {}: {} particles, lattice spacing {} m", note.region, note.particles, sp);
   }
-
   for (const auto& note : sim->notes) spdlog::info("{}", note);
+
+  // The run's own observers, then the diagnostics the scene asks for (io/diagnostics.cpp).
   VtkSeriesWriter<D> writer(opt.out, scene.output.fields,
                             {{"alpha", scene.viscosity.alpha}, {"kappa", scene.conductivity.kappa}});
   ProgressReporter<D> progress(scene.info.end_time, opt.progress);
   RunRecorder<D> recorder;
+  const auto diagnostics = make_diagnostics<D>({scene, *sim, obstacles});
+  std::vector<RunObserver<D>*> observers{&recorder, &writer, &progress};
+  for (const auto& d : diagnostics) observers.push_back(d.get());
   Driver<D> driver(sim->driver, sim->particles, *sim->evaluator);
-  driver.add_observer(&recorder);
-  driver.add_observer(&writer);
-  driver.add_observer(&progress);
-  GaugeRecorder<D> gauges(scene.gauges, scene.kernel.type);
-  if (!gauges.empty()) driver.add_observer(&gauges);
-  std::unique_ptr<WallLoadRecorder<D>> wall_load;
-  if (scene.wall_load.enabled) {
-    const auto& w = scene.wall_load;
-    double length = 1.0;
-    if constexpr (D == 2) length = sim->box.hi[1 - w.axis] - sim->box.lo[1 - w.axis];
-    wall_load = std::make_unique<WallLoadRecorder<D>>(*sim->wall, w.p0, length, D == 1 ? w.height : 1.0);
-    driver.add_observer(wall_load.get());
-  }
-
-  std::unique_ptr<ObstaclePenetration<D>> penetration;
-  if (obstacles) {
-    penetration = std::make_unique<ObstaclePenetration<D>>(*obstacles);
-    driver.add_observer(penetration.get());
-  }
-  std::unique_ptr<MaterialEscape<D>> escape;
-  if (scene.escape.enabled) {
-    std::int32_t mat = 0;
-    while (sim->materials[mat].name != scene.escape.material) ++mat;
-    escape = std::make_unique<MaterialEscape<D>>(mat, scene.escape.x);
-    driver.add_observer(escape.get());
-  }
-  std::unique_ptr<Stillness<D>> stillness;
-  if (scene.stillness.enabled) {
-    stillness = std::make_unique<Stillness<D>>(scene.stillness.late_from);
-    driver.add_observer(stillness.get());
-  }
+  for (auto* o : observers) driver.add_observer(o);
 
   json summary;
   summary["blastsph_version"] = BLASTSPH_VERSION;
@@ -166,105 +138,17 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
   summary["particle_updates"] = info.particle_updates;
   summary["particle_updates_per_s"] = wall > 0 ? static_cast<double>(info.particle_updates) / wall : 0.0;
   summary["peak_memory_mib"] = peak_rss_mib();
-  summary["snapshots"] = writer.entries().size();
-  const double solved = static_cast<double>(std::max<std::uint64_t>(recorder.solved, 1));
-  summary["neighbours"] = {{"mean_within_2h", static_cast<double>(recorder.neighbours) / solved},
-                           {"h_iterations_mean", static_cast<double>(recorder.h_iterations) / solved},
-                           {"h_regathers", recorder.regathers}};
-  auto extreme = [](const auto& m) { return json{{"value", m.value}, {"time", m.time}}; };
-  summary["positivity"] = {{"min_density", extreme(recorder.min_rho)},
-                           {"min_internal_energy", extreme(recorder.min_u)},
-                           {"min_pressure", extreme(recorder.min_p)}};
-  summary["extremes"] = {{"max_speed", extreme(recorder.max_speed)}, {"max_density", extreme(recorder.max_rho)}};
-  summary["ghosts"] = recorder.ghosts_last;
-  summary["wall_reflections"] = recorder.reflected;
-  json binding;
-  for (int k = 0; k < dt_limit_count; ++k) binding[dt_limit_names[k]] = recorder.limit_count[k];
-  summary["timestep"] = {{"dt_min", info.step ? recorder.dt_min : 0.0}, {"dt_max", recorder.dt_max}, {"binding", binding}};
-  const Totals<D> t1 = totals(P);
-  const Drift<D> dr = drift(recorder.initial, t1);
-  double p0 = 0, p1 = 0;
-  for (int d = 0; d < D; ++d) {
-    p0 += recorder.initial.momentum[d] * recorder.initial.momentum[d];
-    p1 += t1.momentum[d] * t1.momentum[d];
+  // Each piece writes its own part, also after a failure (the histories up to it are kept).
+  // The boundaries first: the conservation report balances what crossed the open faces.
+  std::vector<std::string> observed, bounded;
+  for (const auto& b : sim->boundaries) b->summarize(summary, bounded);
+  for (const auto* o : observers) {
+    o->summarize(summary, observed);
+    for (const OutputFile& f : o->files()) write_file_atomic(opt.out / f.name, f.content);
   }
-  summary["conservation"] = {
-      {"mass", conservation_entry(recorder.initial.mass, t1.mass, dr.mass)},
-      {"momentum", conservation_entry(std::sqrt(p0), std::sqrt(p1), dr.momentum)},
-      {"energy", conservation_entry(recorder.initial.energy(), t1.energy(), dr.energy)},
-      {"note", "momentum drift is |P - P0| / sqrt(2 M E0); mirror walls exchange momentum with the fluid"}};
-  if (!failure) {
-    if (auto e = evaluate_reference(scene.reference, P, info.time, scene.spacing, &scene)) {
-      json window = scene.reference.kind == ReferenceSpec::Kind::Noh || scene.reference.kind == ReferenceSpec::Kind::Sedov
-                        ? json{{"r_max", scene.reference.r_max}}
-                        : json{scene.reference.window[0], scene.reference.window[1]};
-      summary["errors"] = {{"reference", e->kind}, {"time", info.time}, {"window", window}, {"samples", e->samples},
-                           {"L1", e->l1}, {"metrics", e->metrics}};
-      if (!e->profile_csv.empty()) summary["errors"]["profile"] = "reference.csv";
-      if (!e->profile_csv.empty()) write_file_atomic(opt.out / "reference.csv", e->profile_csv);
-    }
-  }
-  if (penetration) {
-    json o = {{"obstacles", obstacles->obstacles.size()},
-              {"geometry", "geometry/walls.vtp"},
-              {"particles_inside_max", penetration->most},
-              {"particle_steps_inside", penetration->particle_steps}};
-    if (const auto* w = sim->obstacles.get()) {
-      o["treatment"] = "skew_gradient";
-      o["wall_particles"] = w->surface_count();
-      o["virtual_particles"] = w->size() - w->surface_count();
-      o["dry_wall_particles_last"] = info.eval ? info.eval->dry_walls : 0;
-    }
-    if (const auto* m = sim->mirrors.get()) {
-      o["treatment"] = "mirror";
-      o["images_last"] = m->count();
-    }
-    // Found inside at an evaluation (half steps included) and put back: a leak the step
-    // observer alone could miss.
-    if (const ObstaclePutBack* pb = sim->put_back.get()) {
-      o["bounced"] = pb->bounced();
-      o["bounced_deepest_m"] = pb->deepest();
-      if (const auto& b = pb->first_bounce(); pb->bounced() > 0)
-        o["first_bounced"] = {{"particle_id", b.id}, {"time", b.time}, {"x", {b.x[0], b.x[1]}}, {"obstacle", b.obstacle}};
-    }
-    if (penetration->seen)
-      o["first_inside"] = {{"time", penetration->first_time}, {"particle_id", penetration->first_id},
-                           {"x", {penetration->first_x[0], penetration->first_x[1]}}};
-    summary["obstacles"] = o;
-  }
-  if (escape) {
-    write_file_atomic(opt.out / "escape.csv", escape->csv());
-    summary["escape"] = {{"material", scene.escape.material}, {"x", scene.escape.x}, {"particles", escape->initial()},
-                         {"fraction_end", escape->last()}, {"fraction_max", escape->peak()}, {"history", "escape.csv"}};
-  }
-  if (stillness) {
-    write_file_atomic(opt.out / "stillness.csv", stillness->csv());
-    auto measure = [&](const auto& m) {
-      return json{{"max", m.max}, {"max_time", m.max_time}, {"late_mean", stillness->late_mean(m)}};
-    };
-    summary["stillness"] = {{"late_from", stillness->late_from()},
-                            {"rms_speed", measure(stillness->rms_speed())},
-                            {"density_spread", measure(stillness->density_spread())},
-                            {"history", "stillness.csv"}};
-  }
-  if (wall_load) {  // also after a failure, up to it
-    write_file_atomic(opt.out / "wall_load.csv", wall_load->csv());
-    summary["wall_load"] = wall_load->summary();
-  }
-  if (sim->open) {
-    const auto& c = sim->open->counts();
-    // The fluid's mass changes only by what crosses the faces, so this balance is the open
-    // system's conservation check (the drifts above include the fluxes).
-    const double balance = (t1.mass - recorder.initial.mass - (c.mass_in - c.mass_out)) / recorder.initial.mass;
-    summary["open_boundaries"] = {{"entered", c.entered}, {"absorbed_at_inflow", c.absorbed}, {"left_at_outflow", c.left},
-                                  {"mass_in", c.mass_in}, {"mass_out", c.mass_out},
-                                  {"mass_balance_relative", balance},
-                                  {"note", "mass, momentum and energy cross the open faces: conservation drifts include the fluxes; "
-                                           "mass_balance_relative = (M - M0 - (mass_in - mass_out)) / M0"}};
-  }
-  if (!gauges.empty()) {  // also after a failure: the histories up to it are kept
-    write_file_atomic(opt.out / "gauges.csv", gauges.csv());
-    summary["gauges"] = gauges.summary();
+  if (report) {
+    report->insert(report->end(), observed.begin(), observed.end());
+    report->insert(report->end(), bounded.begin(), bounded.end());
   }
   if (failure) {
     const std::string message = describe_fault(*sim, *failure);
@@ -290,7 +174,6 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
   return summary;
 }
 
-
 }  // namespace
 
 void check_output_dir(const fs::path& out, bool overwrite) {
@@ -306,7 +189,7 @@ void check_output_dir(const fs::path& out, bool overwrite) {
                                      out.string(), ours.front(), ours.size() - 1));
 }
 
-json run_scene(const Scene& scene, const RunOptions& opt) {
+json run_scene(const Scene& scene, const RunOptions& opt, std::vector<std::string>* report) {
   check_output_dir(opt.out, opt.overwrite);
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   // Obstacles first, in a scratch directory: bad geometry leaves no half-made run behind.
@@ -329,8 +212,8 @@ json run_scene(const Scene& scene, const RunOptions& opt) {
   write_file_atomic(opt.out / "scene.resolved.toml", resolved_scene_toml(scene));
   write_file_atomic(opt.out / "state.py", state_script(scene));
   switch (scene.info.dimension) {
-    case 1: return run_d<1>(scene, opt, nullptr);
-    case 2: return run_d<2>(scene, opt, obstacles ? &*obstacles : nullptr);
+    case 1: return run_d<1>(scene, opt, nullptr, report);
+    case 2: return run_d<2>(scene, opt, obstacles ? &*obstacles : nullptr, report);
   }
   throw std::logic_error("unsupported dimension");
 }

@@ -3,6 +3,8 @@
 // (particles.pvd + .vtp), and summary.json at the end (see docs/output.md).
 #include <filesystem>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -26,9 +28,10 @@ class OutputDirError : public std::runtime_error {
 // Checks that `out` may receive a run, before anything is created.
 void check_output_dir(const std::filesystem::path& out, bool overwrite);
 
-// Runs the scene and returns the summary (also in out/summary.json). A run that goes
-// unstable throws UnstableRun after writing its summary (status "failed") and a snapshot of
-// the failing state with the faulty particle flagged (out/failure.vtp).
-nlohmann::json run_scene(const Scene& scene, const RunOptions& opt);
+// Runs the scene and returns the summary (also in out/summary.json); `report`, if given,
+// receives the lines of the console report the run's pieces wrote. A run that goes unstable
+// throws UnstableRun after writing its summary (status "failed") and a snapshot of the
+// failing state with the faulty particle flagged (out/failure.vtp).
+nlohmann::json run_scene(const Scene& scene, const RunOptions& opt, std::vector<std::string>* report = nullptr);
 
 }  // namespace bsph

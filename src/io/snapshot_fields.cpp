@@ -1,23 +1,21 @@
 #include "io/snapshot_fields.hpp"
 
+#include <fmt/format.h>
+
+#include "sph/particles.hpp"
+
 namespace bsph {
 
-const std::vector<FieldInfo>& snapshot_fields() {
-  static const std::vector<FieldInfo> fields = {
-      {"velocity", "m/s", 3, "particle velocity"},
-      {"density", "kg/m^3", 1, "rho = m n, Eq. (2)"},
-      {"pressure", "Pa", 1, "from the material's equation of state"},
-      {"internal_energy", "J/kg", 1, "specific internal energy u"},
-      {"sound_speed", "m/s", 1, "from the equation of state"},
-      {"smoothing_length", "m", 1, "h; the kernel support is 2h"},
-      {"mass", "kg/m^(3-d)", 1, "particle mass: per unit area in 1D, per unit depth in 2D"},
-      {"volume", "m^d", 1, "V = 1/n, Eq. (2)"},
-      {"omega", "-", 1, "grad-h term Omega, Eq. (5)"},
-      {"alpha", "-", 1, "artificial-viscosity coefficient (Eq. 6): the switch's value, or the scene's constant"},
-      {"kappa", "-", 1, "artificial-conductivity coefficient (Eq. 8): the switch's value, or the scene's constant"},
-      {"material", "-", 1, "index into the scene's [[material]] list"},
-      {"id", "-", 1, "particle identity, fixed for the run"},
-  };
+const std::vector<SnapshotField>& snapshot_fields() {
+  static const std::vector<SnapshotField> fields = [] {
+    std::vector<SnapshotField> out;
+    const Particles<1> store;  // for the list's names only
+    for_each_field(store, [&](const FieldInfo& info, const auto&) {
+      if (info.output) out.push_back({std::string(info.name), std::string(info.unit), std::string(info.meaning), ""});
+      if (info.name == "density") out.push_back({"volume", "m^d", "V = 1/n, Eq. (2)", "number_density"});
+    });
+    return out;
+  }();
   return fields;
 }
 
@@ -29,6 +27,13 @@ std::vector<std::string> snapshot_field_names() {
 
 std::vector<std::string> default_snapshot_fields() {
   return {"velocity", "density", "pressure", "internal_energy", "smoothing_length", "mass", "material", "id"};
+}
+
+std::string snapshot_fields_markdown() {
+  std::string s = "| name | unit | meaning |\n|---|---|---|\n";
+  for (const auto& f : snapshot_fields()) s += fmt::format("| `{}` | {} | {} |\n", f.name, f.unit, f.meaning);
+  s += fmt::format("| `kind` | - | {} |\n", kind_array_meaning);
+  return s;
 }
 
 }  // namespace bsph

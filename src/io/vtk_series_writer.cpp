@@ -1,6 +1,7 @@
 #include "io/vtk_series_writer.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -15,11 +16,15 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "io/atomic_file.hpp"
 #include "io/snapshot_fields.hpp"
+#include "sph/eval_context.hpp"
 
 namespace bsph {
 
@@ -38,14 +43,55 @@ void VtkSeriesWriter<D>::on_snapshot(const Particles<D>& P, const StepInfo& info
   write_pvd();
 }
 
+template <int D>
+void VtkSeriesWriter<D>::summarize(nlohmann::json& summary, std::vector<std::string>&) const {
+  summary["snapshots"] = entries_.size();
+}
+
 namespace {
 
-vtkNew<vtkDoubleArray> scalar(const char* name, vtkIdType n, const std::vector<double>& src) {
+// One store field as a point-data array, by its storage: doubles, vectors (three
+// components, unused ones 0, as ParaView wants them), material indices, ids.
+void add_values(vtkPointData* pd, const char* name, vtkIdType n, const std::vector<double>& src) {
   vtkNew<vtkDoubleArray> a;
   a->SetName(name);
   a->SetNumberOfTuples(n);
   for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, src[static_cast<std::size_t>(i)]);
-  return a;
+  pd->AddArray(a);
+}
+template <std::size_t D>
+void add_values(vtkPointData* pd, const char* name, vtkIdType n, const std::array<std::vector<double>, D>& src) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(3);
+  a->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i) {
+    double v[3] = {0.0, 0.0, 0.0};
+    for (std::size_t d = 0; d < D; ++d) v[d] = src[d][static_cast<std::size_t>(i)];
+    a->SetTuple(i, v);
+  }
+  pd->AddArray(a);
+}
+void add_values(vtkPointData* pd, const char* name, vtkIdType n, const std::vector<std::int32_t>& src) {
+  vtkNew<vtkIntArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, src[static_cast<std::size_t>(i)]);
+  pd->AddArray(a);
+}
+void add_values(vtkPointData* pd, const char* name, vtkIdType n, const std::vector<std::int64_t>& src) {
+  vtkNew<vtkTypeInt64Array> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, src[static_cast<std::size_t>(i)]);
+  pd->AddArray(a);
+}
+void add_uniform(vtkPointData* pd, const char* name, vtkIdType n, double value) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(n);
+  a->Fill(value);
+  pd->AddArray(a);
 }
 
 }  // namespace
@@ -75,55 +121,32 @@ void VtkSeriesWriter<D>::write_vtp(const Particles<D>& P, double time, const std
   vtkNew<vtkStringArray> units;
   units->SetName("units");
   for (const std::string& f : fields_) {
-    if (f == "velocity") {
-      vtkNew<vtkDoubleArray> a;
-      a->SetName("velocity");
-      a->SetNumberOfComponents(3);
-      a->SetNumberOfTuples(n);
-      for (vtkIdType i = 0; i < n; ++i) {
-        double v[3] = {0.0, 0.0, 0.0};
-        for (int d = 0; d < D; ++d) v[d] = P.v[d][i];
-        a->SetTuple(i, v);
+    const SnapshotField* info = nullptr;
+    for (const auto& sf : snapshot_fields())
+      if (sf.name == f) info = &sf;
+    if (!info) throw std::logic_error("not a snapshot field: " + f);
+    // The store field it is, or is derived from (sph/particle_fields.hpp).
+    const std::string& stored = info->derived_from.empty() ? f : info->derived_from;
+    bool written = false;
+    P.for_each_allocated([&](const FieldInfo& field, const auto& values) {
+      if (field.name != stored) return;
+      written = true;
+      if constexpr (std::is_same_v<std::decay_t<decltype(values)>, std::vector<double>>) {
+        if (!info->derived_from.empty()) {
+          std::vector<double> inverse(static_cast<std::size_t>(n));
+          for (vtkIdType i = 0; i < n; ++i) inverse[i] = 1.0 / values[i];
+          add_values(pd, f.c_str(), n, inverse);
+          return;
+        }
       }
-      pd->AddArray(a);
-    } else if (f == "density") pd->AddArray(scalar("density", n, P.rho));
-    else if (f == "pressure") pd->AddArray(scalar("pressure", n, P.p));
-    else if (f == "internal_energy") pd->AddArray(scalar("internal_energy", n, P.u));
-    else if (f == "sound_speed") pd->AddArray(scalar("sound_speed", n, P.c));
-    else if (f == "smoothing_length") pd->AddArray(scalar("smoothing_length", n, P.h));
-    else if (f == "mass") pd->AddArray(scalar("mass", n, P.m));
-    else if (f == "omega") pd->AddArray(scalar("omega", n, P.omega));
-    else if (f == "volume") {
-      auto a = scalar("volume", n, P.n);
-      for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, 1.0 / P.n[i]);
-      pd->AddArray(a);
-    } else if (f == "alpha" || f == "kappa") {
-      const std::vector<double>& src = f == "alpha" ? P.alpha : P.kappa;
-      if (!src.empty()) {
-        pd->AddArray(scalar(f.c_str(), n, src));
-      } else {
-        const auto it = constants_.find(f);
-        auto a = scalar(f.c_str(), n, P.h);
-        a->Fill(it == constants_.end() ? 0.0 : it->second);
-        pd->AddArray(a);
-      }
-    } else if (f == "material") {
-      vtkNew<vtkIntArray> a;
-      a->SetName("material");
-      a->SetNumberOfTuples(n);
-      for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, P.material[i]);
-      pd->AddArray(a);
-    } else if (f == "id") {
-      vtkNew<vtkTypeInt64Array> a;
-      a->SetName("id");
-      a->SetNumberOfTuples(n);
-      for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, P.id[i]);
-      pd->AddArray(a);
-    } else {
-      throw std::logic_error("snapshot field without a writer: " + f);
+      add_values(pd, f.c_str(), n, values);
+    });
+    // An optional field the scene holds constant instead (alpha, kappa without a switch).
+    if (!written) {
+      const auto it = constants_.find(f);
+      add_uniform(pd, f.c_str(), n, it == constants_.end() ? 0.0 : it->second);
     }
-    for (const auto& info : snapshot_fields())
-      if (info.name == f) units->InsertNextValue(f + " [" + info.unit + "]");
+    units->InsertNextValue(f + " [" + info->unit + "]");
   }
   {  // which particles are the fluid and which an open face's buffer, for ParaView's filters
     vtkNew<vtkUnsignedCharArray> a;

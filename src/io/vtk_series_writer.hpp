@@ -2,13 +2,15 @@
 // The particle time series ParaView opens: DIR/particles.pvd listing one
 // DIR/particles_NNNNN.vtp per snapshot with its time. Each .vtp is written with VTK's XML
 // PolyData writer in inline binary mode (zlib): appended mode is not readable by the
-// ParaView 5.11 of Debian 12 (build-notes). Both files are replaced atomically.
+// ParaView 5.11 of Debian 12 (docs/output.md). Both files are replaced atomically. The arrays
+// are the scene's output.fields (io/snapshot_fields.hpp), written from the particle store's
+// field list, and `kind`.
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
 
-#include "sim/run_observer.hpp"
+#include "diagnostics/run_observer.hpp"
 
 namespace bsph {
 
@@ -19,6 +21,7 @@ class VtkSeriesWriter final : public RunObserver<D> {
   // (alpha, kappa without a switch), written as uniform arrays.
   VtkSeriesWriter(std::filesystem::path dir, std::vector<std::string> fields, std::map<std::string, double> constants = {});
   void on_snapshot(const Particles<D>& P, const StepInfo& info) override;
+  void summarize(nlohmann::json& summary, std::vector<std::string>& report) const override;
 
   struct Entry {
     double time;

@@ -20,7 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "diagnostics/wall_force_probe.hpp"
-#include "sim/run_observer.hpp"
+#include "diagnostics/run_observer.hpp"
 
 namespace bsph {
 
@@ -43,6 +43,9 @@ class WallLoadRecorder final : public RunObserver<D> {
     }
     return out;
   }
+
+  void summarize(nlohmann::json& summary, std::vector<std::string>&) const override { summary["wall_load"] = this->summary(); }
+  std::vector<OutputFile> files() const override { return {{"wall_load.csv", csv()}}; }
 
   nlohmann::json summary() const {
     nlohmann::json j{{"p0_Pa", p0_}, {"length_m", length_ * scale_},

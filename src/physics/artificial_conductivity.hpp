@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "physics/dissipation_coefficient.hpp"
-#include "sph/pair_loop.hpp"
+#include "sph/pair_data.hpp"
 
 namespace bsph {
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 
 #include "physics/dissipation_coefficient.hpp"
-#include "sph/pair_loop.hpp"
+#include "sph/pair_data.hpp"
 
 namespace bsph {
 

@@ -4,7 +4,7 @@
 // see the pair mean, so changing the source never touches them.
 #include <cstdint>
 
-#include "sph/pair_loop.hpp"
+#include "sph/pair_data.hpp"
 
 namespace bsph {
 
@@ -16,17 +16,29 @@ struct ConstantCoefficient {
   }
 };
 
-// The per-particle field named by a FieldView member (alpha or kappa), pair mean as in
-// Eqs. (6) and (8): alphabar_ij = (alpha_i + alpha_j)/2.
-template <int Which>
+// A per-particle coefficient, pair mean as in Eqs. (6) and (8): alphabar_ij = (alpha_i +
+// alpha_j)/2. `Field` names the FieldView array it reads (AlphaField, KappaField).
+template <class Field>
 struct ParticleCoefficient {
   template <int D>
   double pair_mean(std::uint32_t i, std::uint32_t j, const FieldView<D>& f) const {
-    const double* a = Which == 0 ? f.alpha : f.kappa;
+    const double* a = Field::of(f);
     return 0.5 * (a[i] + a[j]);
   }
 };
-using ParticleAlpha = ParticleCoefficient<0>;
-using ParticleKappa = ParticleCoefficient<1>;
+struct AlphaField {
+  template <int D>
+  static const double* of(const FieldView<D>& f) {
+    return f.alpha;
+  }
+};
+struct KappaField {
+  template <int D>
+  static const double* of(const FieldView<D>& f) {
+    return f.kappa;
+  }
+};
+using ParticleAlpha = ParticleCoefficient<AlphaField>;
+using ParticleKappa = ParticleCoefficient<KappaField>;
 
 }  // namespace bsph

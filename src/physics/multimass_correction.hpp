@@ -22,7 +22,7 @@
 // next to a light, hot one is driven to u < 0). It is kept for comparison.
 #include <cmath>
 
-#include "sph/pair_loop.hpp"
+#include "sph/pair_data.hpp"
 
 namespace bsph {
 
@@ -35,7 +35,7 @@ struct MultimassCorrection {
 
   template <int D>
   void pair(const SelfData<D>& s, const PairData<D>& pr, const FieldView<D>& f, Accum<D>& acc) const {
-    if (f.solid && f.solid[pr.j]) return;  // a wall or buffer particle: its mass is not the fluid's to trade
+    if (f.no_mass && f.no_mass[pr.j]) return;  // a wall or buffer particle: its mass is not the fluid's to trade
     const double mj = f.m[pr.j];
     const double dm = s.m - mj;
     if (dm == 0.0 || pr.vdx >= 0.0) return;  // equal masses, or receding (Eq. 24)

@@ -5,7 +5,7 @@
 //   du_i/dt =  (p_i V_i^2/(m_i Omega_i)) sum_j v_ij . grad_i W(h_i)
 // The pair force is antisymmetric, so momentum is conserved to round-off, and the work term
 // is exactly the one that makes sum m (u + v^2/2) constant in time.
-#include "sph/pair_loop.hpp"
+#include "sph/pair_data.hpp"
 
 namespace bsph {
 

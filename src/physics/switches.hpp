@@ -25,7 +25,7 @@
 #include "physics/conductivity_switch.hpp"
 #include "physics/viscosity_switch.hpp"
 #include "sph/eval_context.hpp"
-#include "sph/pair_loop.hpp"
+#include "sph/pair_data.hpp"
 
 namespace bsph {
 

@@ -9,9 +9,10 @@
 
 #include <fmt/format.h>
 
+#include "diagnostics/run_observer.hpp"
 #include "diagnostics/stability_check.hpp"
 #include "sim/evaluator.hpp"
-#include "sim/run_observer.hpp"
+#include "sim/step.hpp"
 #include "sph/predictor_corrector.hpp"
 #include "sph/timestep.hpp"
 
@@ -41,7 +42,7 @@ class Driver {
 
   // Runs to the end time; throws UnstableRun (after telling the observers) on a fault.
   void run() {
-    last_ = eval_.evaluate(P_, f_, EvalContext{Stage::Full, 0.0, info_.time, false, true});
+    last_ = first_evaluation(eval_, P_, f_, info_.time);
     info_.eval = &last_;
     check(last_.fault);
     for (auto* o : observers_) o->on_start(P_, info_);
@@ -68,8 +69,8 @@ class Driver {
                                    ch.dt, cfg_.dt_collapse, dt_first_, dt_limit_names[static_cast<int>(ch.limit)]),
                        {}});
       double dt = std::min({ch.dt, next_out - info_.time, end - info_.time});
-      integrator_.step(P_, f_, dt, [&](Stage stage, double elapsed) {
-        last_ = eval_.evaluate(P_, f_, EvalContext{stage, elapsed, info_.time + (stage == Stage::Full ? dt : 0.5 * dt), stage == Stage::Full, false});
+      step_once(eval_, integrator_, P_, f_, info_.time, dt, [&](EvalReport&& report) {
+        last_ = std::move(report);
         check(last_.fault);
       });
       info_.time = (next_out - info_.time <= dt) ? next_out : info_.time + dt;

@@ -1,9 +1,14 @@
-#include <fmt/format.h>
-
 #include "sim/simulation.hpp"
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
+#include "boundaries/box_ghosts.hpp"
+#include "boundaries/obstacle_mirrors.hpp"
+#include "boundaries/obstacle_put_back.hpp"
+#include "boundaries/open_buffers.hpp"
+#include "boundaries/skew_gradient_walls.hpp"
 #include "materials/eos_registry.hpp"
 
 namespace bsph {
@@ -32,33 +37,38 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* 
   ec.density.tolerance = scene.kernel.h_tolerance;
   ec.density.max_iterations = scene.kernel.h_max_iterations;
   ec.density.search_skin = scene.numerics.search_skin;
-  ec.alpha = scene.viscosity.alpha;
-  ec.beta = scene.viscosity.beta;
-  ec.kappa = scene.conductivity.kappa;
-  ec.viscosity_switch = scene.viscosity.cullen_dehnen;
-  ec.conductivity_switch = scene.conductivity.gradient_rate;
-  ec.visc_switch = scene.viscosity.params;
-  ec.cond_switch = scene.conductivity.params;
+  PairTermsConfig& tc = ec.terms;
+  tc.alpha = scene.viscosity.alpha;
+  tc.beta = scene.viscosity.beta;
+  tc.kappa = scene.conductivity.kappa;
+  tc.viscosity_switch = scene.viscosity.cullen_dehnen;
+  tc.conductivity_switch = scene.conductivity.gradient_rate;
+  tc.visc_switch = scene.viscosity.params;
+  tc.cond_switch = scene.conductivity.params;
   // Switch state exists only in scenes that use a switch.
   auto& P = sim->particles;
-  if (ec.viscosity_switch) P.enable(P.alpha, scene.viscosity.alpha_start);
-  if (ec.conductivity_switch) {
+  if (tc.viscosity_switch) P.enable(P.alpha, scene.viscosity.alpha_start);
+  if (tc.conductivity_switch) {
     P.enable(P.kappa, scene.conductivity.kappa_start);
     P.enable(P.gradu, 0.0);
   }
-  if (ec.viscosity_switch || ec.conductivity_switch) P.enable(P.divv, 0.0);
+  if (tc.viscosity_switch || tc.conductivity_switch) P.enable(P.divv, 0.0);
   // The multimass correction acts between particles of different mass only: a scene whose
   // particles all weigh the same does not get the term.
   if (scene.multimass.enabled) {
     const auto [lo, hi] = std::minmax_element(P.m.begin(), P.m.begin() + P.n_real);
-    ec.multimass = P.n_real > 0 && *lo != *hi;
-    ec.multimass_form = scene.multimass.paper_form ? MultimassForm::Paper : MultimassForm::Conservative;
-    ec.eps_psi = scene.multimass.eps_psi;
-    sim->notes.push_back(ec.multimass ? fmt::format("multimass correction on (particle masses range over a factor {:.4g})", *hi / *lo)
+    tc.multimass = P.n_real > 0 && *lo != *hi;
+    tc.multimass_form = scene.multimass.paper_form ? MultimassForm::Paper : MultimassForm::Conservative;
+    tc.eps_psi = scene.multimass.eps_psi;
+    sim->notes.push_back(tc.multimass ? fmt::format("multimass correction on (particle masses range over a factor {:.4g})", *hi / *lo)
                                       : "multimass correction not assembled: every particle has the same mass");
   }
   ec.reorder_interval = scene.numerics.reorder_interval;
-  sim->evaluator = make_evaluator<D>(ec, sim->box, sim->materials);
+
+  // The boundaries, in the order the evaluator calls them (boundaries/boundary.hpp): open
+  // faces first, then obstacle surfaces, then the box's faces (which image both and confine
+  // the reals), then the put-back of particles found inside an obstacle.
+  auto& list = sim->boundaries;
   // Open faces get their buffers; closed boxes have none.
   if (sim->box.open(0, 0) || sim->box.open(0, 1)) {
     typename OpenBuffers<D>::Config oc;
@@ -80,61 +90,66 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* 
     oc.materials = &sim->materials;
     oc.alpha0 = scene.viscosity.alpha_start;
     oc.kappa0 = scene.conductivity.kappa_start;
-    sim->open = std::make_unique<OpenBuffers<D>>(oc, static_cast<std::int64_t>(P.n_real));
-    sim->evaluator->attach(sim->open.get());
+    list.push_back(std::make_unique<OpenBuffers<D>>(oc, static_cast<std::int64_t>(P.n_real)));
     sim->notes.push_back(fmt::format("open faces: {}{}buffer depth {:.4g} m", oc.inflow ? "inflow at x_min, " : "",
                                      oc.outflow ? "outflow at x_max, " : "", oc.depth));
   }
 
-  // The measured wall: its load comes out of the pair sums (diagnostics/wall_force_probe.hpp).
-  if (scene.wall_load.enabled) {
-    sim->wall = std::make_unique<WallForceProbe>();
-    sim->wall->axis = scene.wall_load.axis;
-    sim->wall->side = scene.wall_load.side;
-    sim->evaluator->attach(sim->wall.get());
-  }
-
   // Rigid obstacles by mirror images (boundaries/obstacle_mirrors.hpp) or by the
   // skew-gradient treatment (boundaries/skew_gradient_walls.hpp); with either, particles
-  // found inside are put back (boundaries/obstacle_put_back.hpp).
+  // found inside are put back (boundaries/obstacle_put_back.hpp). Obstacles are planar: the
+  // scene parser refuses them in 1D, and only the 2D assembly has them.
+  std::unique_ptr<Boundary<D>> put_back;
   if constexpr (D == 2) {
     if (scene.obstacles.enabled) {
-      sim->put_back = std::make_unique<ObstaclePutBack>(*obstacles);
-      sim->evaluator->attach(sim->put_back.get());
-    }
-    if (scene.obstacles.enabled && scene.obstacles.treatment == ObstacleTreatment::Mirror) {
-      sim->mirrors = std::make_unique<ObstacleMirrors>(*obstacles, scene.obstacles.no_slip);
-      sim->evaluator->attach(sim->mirrors.get());
-      sim->notes.push_back(fmt::format("obstacles: {} from {}, mirror images of the fluid, {} slip", obstacles->obstacles.size(),
-                                       obstacles->source, scene.obstacles.no_slip ? "no" : "free"));
-    } else if (scene.obstacles.enabled) {
-      SkewWallConfig wc;
-      wc.skew = scene.obstacles.skew;
-      wc.no_slip = scene.obstacles.no_slip;
-      wc.eta = scene.kernel.eta;
-      wc.corrected = scene.obstacles.corrected;
-      const double n_lattice = 1.0 / (obstacles->spacing * obstacles->spacing);
-      sim->obstacles = std::make_unique<SkewGradientWalls<D>>(*obstacles, wc, [&](const Vec<D>& x) {
-        const PointState ps = region_state_at(scene, sim->materials, {x[0], x[1]});
-        WallState<D> w;
-        w.rho = ps.rho;
-        w.n = n_lattice;
-        w.p = ps.p;
-        w.u = ps.u;
-        w.c = ps.c;
-        w.material = ps.material;
-        return w;
-      });
-      sim->evaluator->attach(sim->obstacles.get());
-      std::size_t corners = 0;
-      for (auto c : obstacles->corner) corners += c;
-      sim->notes.push_back(fmt::format("obstacles: {} from {}, {} wall and {} virtual particles ({} at corners), {} slip, "
-                                       "skew c = {:g}, {} gradient",
-                                       obstacles->obstacles.size(), obstacles->source, sim->obstacles->surface_count(),
-                                       sim->obstacles->size() - sim->obstacles->surface_count(), corners,
-                                       wc.no_slip ? "no" : "free", wc.skew, wc.corrected ? "corrected" : "as-printed"));
+      put_back = std::make_unique<ObstaclePutBack>(*obstacles);
+      if (scene.obstacles.treatment == ObstacleTreatment::Mirror) {
+        list.push_back(std::make_unique<ObstacleMirrors>(*obstacles, scene.obstacles.no_slip));
+        sim->notes.push_back(fmt::format("obstacles: {} from {}, mirror images of the fluid, {} slip",
+                                         obstacles->obstacles.size(), obstacles->source,
+                                         scene.obstacles.no_slip ? "no" : "free"));
+      } else {
+        SkewWallConfig wc;
+        wc.skew = scene.obstacles.skew;
+        wc.no_slip = scene.obstacles.no_slip;
+        wc.eta = scene.kernel.eta;
+        wc.corrected = scene.obstacles.corrected;
+        wc.kernel = scene.kernel.type;
+        const double n_lattice = 1.0 / (obstacles->spacing * obstacles->spacing);
+        auto walls = std::make_unique<SkewGradientWalls<D>>(*obstacles, wc, [&](const Vec<D>& x) {
+          const PointState ps = region_state_at(scene, sim->materials, {x[0], x[1]});
+          WallState<D> w;
+          w.rho = ps.rho;
+          w.n = n_lattice;
+          w.p = ps.p;
+          w.u = ps.u;
+          w.c = ps.c;
+          w.material = ps.material;
+          return w;
+        });
+        std::size_t corners = 0;
+        for (auto c : obstacles->corner) corners += c;
+        sim->notes.push_back(fmt::format("obstacles: {} from {}, {} wall and {} virtual particles ({} at corners), {} slip, "
+                                         "skew c = {:g}, {} gradient",
+                                         obstacles->obstacles.size(), obstacles->source, walls->surface_count(),
+                                         walls->size() - walls->surface_count(), corners, wc.no_slip ? "no" : "free",
+                                         wc.skew, wc.corrected ? "corrected" : "as-printed"));
+        list.push_back(std::move(walls));
+      }
     }
   }
+  list.push_back(std::make_unique<BoxGhosts<D>>(sim->box));
+  if (put_back) list.push_back(std::move(put_back));
+
+  // The measured wall: its load comes out of the pair sums (diagnostics/wall_force_probe.hpp).
+  if (scene.wall_load.enabled) {
+    sim->wall_probe = std::make_unique<WallForceProbe>();
+    sim->wall_probe->axis = scene.wall_load.axis;
+    sim->wall_probe->side = scene.wall_load.side;
+  }
+  std::vector<Boundary<D>*> in_order;
+  for (const auto& b : list) in_order.push_back(b.get());
+  sim->evaluator = make_evaluator<D>(ec, sim->materials, std::move(in_order), sim->wall_probe.get());
 
   sim->driver.end_time = scene.info.end_time;
   sim->driver.output_interval = scene.output.interval;

@@ -1,10 +1,15 @@
 #pragma once
-// A scene assembled into the pieces it names: materials, the box and its faces, the
-// particles, the evaluator with just the terms the scene uses, and the driver's settings.
+// A scene assembled into the pieces it names: materials, the box, the particles, the
+// boundaries in evaluation order, the measured wall, the evaluator with just the terms the
+// scene uses, and the driver's settings.
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "boundaries/boundary.hpp"
 #include "boundaries/box_domain.hpp"
+#include "boundaries/wall_geometry.hpp"
+#include "diagnostics/wall_force_probe.hpp"
 #include "materials/material_table.hpp"
 #include "sim/driver.hpp"
 #include "sim/evaluator.hpp"
@@ -18,12 +23,10 @@ struct Simulation {
   MaterialTable materials;
   BoxDomain<D> box;
   Particles<D> particles;
-  std::unique_ptr<OpenBuffers<D>> open;  // inflow/outflow buffers, when a face is open
-  std::unique_ptr<WallForceProbe> wall;  // the measured wall, when the scene has [wall_load]
-  // Rigid obstacles, when the scene has [obstacles] (2D): one of the two treatments.
-  std::unique_ptr<SkewGradientWalls<D>> obstacles;
-  std::unique_ptr<ObstacleMirrors> mirrors;
-  std::unique_ptr<ObstaclePutBack> put_back;  // with either treatment
+  // Open faces, obstacles, the box's faces, the put-back: only those the scene has, in the
+  // order the evaluator calls them (boundaries/boundary.hpp).
+  std::vector<std::unique_ptr<Boundary<D>>> boundaries;
+  std::unique_ptr<WallForceProbe> wall_probe;  // the measured wall, when the scene has [wall_load]
   std::unique_ptr<Evaluator<D>> evaluator;
   DriverConfig driver;
   std::vector<LatticeNote> lattice;

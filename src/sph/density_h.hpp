@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sph/cell_grid.hpp"
+#include "sph/density_h_stats.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
 
@@ -21,15 +22,6 @@ struct DensityHParams {
   double tolerance = 1e-6;   // on the consistency |h - eta n^(-1/D)| / h
   int max_iterations = 50;
   double search_skin = 0.1;  // neighbour candidates gathered out to 2h(1 + skin)
-};
-
-struct DensityHStats {
-  std::uint64_t iterations = 0;   // total kernel-sum passes
-  std::uint64_t neighbours = 0;   // total neighbours within 2h (self included)
-  std::uint64_t regathers = 0;    // candidate lists rebuilt because h grew past the skin
-  std::size_t failures = 0;       // particles that did not converge
-  std::int64_t first_failure = -1;  // index of one such particle
-  double h_max = 0.0;
 };
 
 template <int D, class K>

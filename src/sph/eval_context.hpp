@@ -1,17 +1,31 @@
 #pragma once
-// Where in the time step an evaluation of the derivatives happens. Pieces that keep state
-// across steps (the switches) act at the half step, so that a step's two evaluations
-// (f^n for the predictor and f^(n+1/2)) see the same coefficients (docs/decisions.md).
+// What one evaluation of the derivatives is told (EvalContext) and what it reports back
+// (EvalReport). Pieces that keep state across steps (the switches) act at the half step, so
+// that a step's two evaluations (f^n for the predictor and f^(n+1/2)) see the same
+// coefficients (docs/decisions.md, "Switches").
+#include <cstddef>
+#include <optional>
+
+#include "sph/density_h_stats.hpp"
+#include "sph/particle_fault.hpp"
 #include "sph/predictor_corrector.hpp"
 
 namespace bsph {
 
 struct EvalContext {
   Stage stage = Stage::Full;
-  double elapsed = 0.0;  // time since the previous evaluation (0 for the first)
-  double time = 0.0;     // time of the state being evaluated
-  bool may_reorder = false;
-  bool first = false;    // the evaluation at t = 0, before any step
+  double elapsed = 0.0;      // time since the previous evaluation (0 for the first)
+  double time = 0.0;         // time of the state being evaluated
+  bool may_reorder = false;  // no integrator state is live: particles may be re-sorted
+  bool first = false;        // the evaluation at the start, before any step
+};
+
+struct EvalReport {
+  DensityHStats density;
+  std::size_t ghosts = 0;     // entries past the reals: images, buffer and wall particles
+  std::size_t reflected = 0;  // particles that crossed a mirror wall and were bounced back
+  std::size_t buffers = 0;    // open faces' buffer particles, the first entries after the reals
+  std::optional<ParticleFault> fault;
 };
 
 }  // namespace bsph

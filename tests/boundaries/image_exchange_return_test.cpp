@@ -10,8 +10,11 @@
 #include <random>
 
 #include "boundaries/image_exchange_return.hpp"
+#include "boundaries/obstacle_mirrors.hpp"
+#include "physics/image_trades.hpp"
 #include "physics/multimass_correction.hpp"
 #include "sph/kernel_wendland_c6.hpp"
+#include "sph/pair_loop.hpp"
 #include "sph/wide_neighbours.hpp"
 
 namespace bsph {
@@ -97,10 +100,12 @@ TEST(ImageExchangeReturn, MassAndEnergyTradedWithImagesAreConserved) {
   // What the images take is not given back: mass is not conserved.
   EXPECT_GT(std::abs(before.mass), 1e-5 * before.scale);  // 3.3e-4 of it here
 
-  std::vector<std::uint32_t> own(P.size() - P.n_real);  // no box ghosts: every entry is its own
-  for (std::size_t k = 0; k < own.size(); ++k) own[k] = static_cast<std::uint32_t>(P.n_real + k);
+  GhostTable own;  // no box ghosts: every ghost is its own
+  own.reset(P.n_real);
+  own.grow(P.size());
+  const ImageTrades<2, K, Term> trades(std::get<0>(terms));
   ImageExchangeReturn ret;
-  ret.apply<K>(P, grid, cache, mirrors, own, std::get<0>(terms), r.a, r.dudt, r.dmdt);
+  ret.apply(P, grid, cache, mirrors, own, trades, r.a, r.dudt, r.dmdt);
   const Rates after = totals(P, r);
   EXPECT_LT(std::abs(after.mass), 1e-13 * after.scale);
   const double energy_scale = after.scale * 5e5;  // |dm/dt| times a typical specific energy

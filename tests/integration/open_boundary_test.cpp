@@ -110,7 +110,7 @@ p0 = 1.0e5
     auto& P = st.P();
     const double p = P.p[0];  // the lattice's pressure (uniform to round-off)
     for (std::size_t i = 0; i < P.n_real; ++i) ASSERT_NEAR(P.p[i], p, 1e-9 * p);
-    const auto& load = st.sim().wall->at_full;
+    const auto& load = st.sim().wall_probe->at_full;
     RecordProperty(kernel, std::to_string(load.area / 0.12 - 1.0));
     EXPECT_NEAR(load.above(1e5), (p - 1e5) * load.area, 1e-12 * p * 0.12) << kernel;
     EXPECT_NEAR(load.area, 0.12, 5e-4 * 0.12) << kernel;  // twice the Wendland quadrature error

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "boundaries/box_ghosts.hpp"
+#include "support/box_images.hpp"
 #include "sph/density_h.hpp"
 
 namespace bsph {
@@ -52,7 +52,7 @@ DensityHStats solve(Lattice<D>& L, double eta, double h_start, double tol) {
   for (std::size_t i = 0; i < L.P.n_real; ++i) L.P.h[i] = h_start;
   BoxGhosts<D> ghosts(L.box);
   const double width = 3.0 * K::support * std::max(h_start, eta * L.dx);
-  ghosts.build(L.P, width);
+  test::image_in_box(ghosts, L.P, width);
   CellGrid<D> grid;
   grid.build(L.P.x, L.P.size(), width);
   DensityHParams prm;

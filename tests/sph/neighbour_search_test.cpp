@@ -9,7 +9,7 @@
 #include <tuple>
 #include <vector>
 
-#include "boundaries/box_ghosts.hpp"
+#include "support/box_images.hpp"
 #include "sph/cell_grid.hpp"
 
 namespace bsph {
@@ -63,7 +63,7 @@ void compare(const BoxDomain<D>& box, unsigned seed) {
   for (std::size_t i = 0; i < P.n_real; ++i) hmax = std::max(hmax, P.h[i]);
   const double width = 2.0 * hmax;
   BoxGhosts<D> ghosts(box);
-  ghosts.build(P, width);
+  const GhostTable table = test::image_in_box(ghosts, P, width);
   CellGrid<D> grid;
   grid.build(P.x, P.size(), 0.5 * width);  // cells smaller than the reach: multi-cell sweeps
 
@@ -76,7 +76,7 @@ void compare(const BoxDomain<D>& box, unsigned seed) {
     grid.for_each_within(xi, width, [&](std::uint32_t j, const Vec<D>& dx, double r2) {
       const double reach = 2.0 * std::max(P.h[i], P.h[j]);
       if (r2 >= reach * reach) return;
-      const std::uint32_t src = j < P.n_real ? j : ghosts.sources()[j - P.n_real];
+      const std::uint32_t src = j < P.n_real ? j : table.origin[j - P.n_real];
       found.emplace_back(src, key(xi[0] - dx[0]), D > 1 ? key(xi[D - 1] - dx[D - 1]) : 0);
     });
     for (std::size_t j = 0; j < P.n_real; ++j)
@@ -135,7 +135,7 @@ TEST(NeighbourSearch, NarrowPeriodicBoxGetsSeveralImages) {
   box.face = {{{FaceKind::Periodic, FaceKind::Periodic}, {FaceKind::Periodic, FaceKind::Periodic}}};
   Particles<2> P = random_particles<2>(200, box, 5);
   BoxGhosts<2> ghosts(box);
-  ghosts.build(P, 0.08);
+  test::image_in_box(ghosts, P, 0.08);
   // every real near the middle of the strip has copies at y +- 0.05 and +- 0.10
   std::size_t far_images = 0;
   for (std::size_t g = P.n_real; g < P.size(); ++g)
@@ -144,7 +144,7 @@ TEST(NeighbourSearch, NarrowPeriodicBoxGetsSeveralImages) {
 }
 
 // An injected entry (an obstacle's image, a wall particle) takes its velocity only after the
-// ghosts are made; refresh_state gives its ghosts that velocity reflected along each mirror
+// ghosts are made; refresh_images gives its ghosts that velocity reflected along each mirror
 // they are across, both components at the corner of two.
 TEST(BoxGhosts, AnInjectedEntrysCornerGhostIsReflectedAlongBothAxes) {
   BoxDomain<2> box;
@@ -156,7 +156,7 @@ TEST(BoxGhosts, AnInjectedEntrysCornerGhostIsReflectedAlongBothAxes) {
   P.n_real = 1;
   P.x[0][0] = P.x[1][0] = 0.5;
   BoxGhosts<2> ghosts(box);
-  ghosts.build(P, 0.1, [](Particles<2>& Q) {
+  GhostTable table = test::image_in_box(ghosts, P, 0.1, [](Particles<2>& Q) {
     const std::size_t k = Q.size();
     Q.resize(k + 1);
     Q.x[0][k] = 0.02;
@@ -165,7 +165,7 @@ TEST(BoxGhosts, AnInjectedEntrysCornerGhostIsReflectedAlongBothAxes) {
   ASSERT_EQ(P.size(), 5u);  // the real, the entry, its ghosts across x = 0, y = 0 and the corner
   P.v[0][1] = 1.0;
   P.v[1][1] = 2.0;
-  ghosts.refresh_state(P);
+  ghosts.refresh_images(P, table);
   int seen = 0;
   for (std::size_t g = 2; g < P.size(); ++g) {
     const double sx = P.x[0][g] < 0.0 ? -1.0 : 1.0, sy = P.x[1][g] < 0.0 ? -1.0 : 1.0;

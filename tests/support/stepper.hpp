@@ -5,6 +5,7 @@
 
 #include "io/scene_parser.hpp"
 #include "sim/simulation.hpp"
+#include "sim/step.hpp"
 
 namespace bsph::test {
 
@@ -13,16 +14,14 @@ class Stepper {
  public:
   explicit Stepper(const std::string& scene_text, const std::vector<std::string>& overrides = {})
       : scene_(parse_scene_text(scene_text, "test.toml", overrides)), sim_(assemble<D>(scene_)) {
-    sim_->evaluator->evaluate(P(), f_, EvalContext{Stage::Full, 0.0, 0.0, false, true});
+    first_evaluation(*sim_->evaluator, P(), f_, 0.0);
   }
 
   // Advances n steps at the scene's time-step limits; returns the time reached.
   double step(int n) {
     for (int k = 0; k < n; ++k) {
       const double dt = choose_timestep(P(), f_, sim_->driver.timestep).dt;
-      pc_.step(P(), f_, dt, [&](Stage st, double el) {
-        sim_->evaluator->evaluate(P(), f_, EvalContext{st, el, t_ + (st == Stage::Full ? dt : 0.5 * dt), st == Stage::Full, false});
-      });
+      step_once(*sim_->evaluator, pc_, P(), f_, t_, dt, [](EvalReport&&) {});
       t_ += dt;
     }
     return t_;

@@ -1,13 +1,22 @@
 #pragma once
-// What the driver tells the pieces that watch a run (writers, probes, progress): they see
-// the particles read-only at the moments they care about and never steer the run.
+// What the driver (sim/driver.hpp) tells the pieces that watch a run (writers, probes,
+// recorders, progress): they see the particles read-only at the moments they care about and
+// never steer the run. At the end each tells its part of the run's results: its keys of
+// summary.json, its lines of the console report, and the files it wants written into the
+// run directory (io/run_directory.cpp writes them, atomically).
 #include <cstdint>
-#include <optional>
+#include <string>
+#include <vector>
 
-#include "sim/evaluator.hpp"
+#include <nlohmann/json_fwd.hpp>
+
+#include "sph/particle_fault.hpp"
+#include "sph/particles.hpp"
 #include "sph/timestep.hpp"
 
 namespace bsph {
+
+struct EvalReport;  // sph/eval_context.hpp
 
 struct StepInfo {
   double time = 0.0;
@@ -26,6 +35,12 @@ struct RunFailure {
   long step;
 };
 
+// A file an observer wants in the run directory: its name there and its content.
+struct OutputFile {
+  std::string name;
+  std::string content;
+};
+
 template <int D>
 class RunObserver {
  public:
@@ -36,6 +51,10 @@ class RunObserver {
   virtual void on_snapshot(const Particles<D>&, const StepInfo&) {}
   virtual void on_failure(const Particles<D>&, const StepInfo&, const RunFailure&) {}
   virtual void on_finish(const Particles<D>&, const StepInfo&) {}
+
+  // After the run (completed or failed): its keys of summary.json and lines of the report.
+  virtual void summarize(nlohmann::json& /*summary*/, std::vector<std::string>& /*report*/) const {}
+  virtual std::vector<OutputFile> files() const { return {}; }
 };
 
 }  // namespace bsph

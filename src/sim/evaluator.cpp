@@ -1,0 +1,216 @@
+// The evaluator for one dimension and kernel: the stages of an evaluation around the pair
+// forces (sim/pair_forces.hpp), with the boundaries' hooks at their points
+// (boundaries/boundary.hpp).
+#include "sim/evaluator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "sph/cell_grid.hpp"
+#include "sph/pair_loop.hpp"
+#include "sph/wide_neighbours.hpp"
+
+namespace bsph {
+namespace {
+
+template <int D, class K>
+class EvaluatorOf final : public Evaluator<D> {
+ public:
+  EvaluatorOf(const EvaluatorConfig& cfg, const MaterialTable& materials, std::vector<Boundary<D>*> boundaries,
+              WallForceProbe* wall_probe)
+      : cfg_(cfg),
+        solver_(cfg.density),
+        materials_(materials),
+        boundaries_(std::move(boundaries)),
+        wall_probe_(wall_probe),
+        forces_(make_pair_forces<D, K>(cfg.terms)) {}
+
+  EvalReport evaluate(Particles<D>& P, Derivatives<D>& f, const EvalContext& ctx) override {
+    EvalReport rep;
+    // Particles enter and leave through open faces only between steps.
+    if (ctx.may_reorder || ctx.first)
+      for (auto* b : boundaries_) b->after_step(P, ctx);
+    for (auto* b : boundaries_) b->confine(P, ctx, rep);
+    if (ctx.may_reorder && cfg_.reorder_interval > 0 && ++full_evaluations_ % cfg_.reorder_interval == 0) reorder(P);
+    predict_h(P, ctx.elapsed);
+
+    // Ghosts out to one support of the largest h, redone wider if the solve lets h grow past
+    // it (rare: strong expansion within one step).
+    double hmax = 0.0;
+    for (std::size_t i = 0; i < P.n_real; ++i) hmax = std::max(hmax, P.h[i]);
+    const double skin = 1.0 + cfg_.density.search_skin;
+    const bool with_mass = forces_->exchanges_mass();
+    double width = K::support * hmax * skin;
+    for (int attempt = 0;; ++attempt) {
+      try {
+        add_ghosts(P, GhostRequest{ctx, width, with_mass}, rep);
+      } catch (const std::runtime_error& e) {
+        // A smoothing length grown past what the box can image: a particle whose neighbours
+        // moved away (a rarefaction leaving a mirror wall in a narrow strip, or a particle
+        // that went through an obstacle's layers). Stop cleanly at the widest one.
+        P.resize(P.n_real);
+        const auto widest = std::max_element(P.h.begin(), P.h.begin() + P.n_real) - P.h.begin();
+        rep.fault = ParticleFault{static_cast<std::size_t>(widest), "smoothing length", e.what(), {}};
+        return rep;
+      }
+      // Cells of a third of the typical sweep (h_cap of the last evaluation): wide particles
+      // search more cells, everyone else no more than it needs.
+      const double sweep = wide_.h_cap() > 0.0 ? std::min(width, K::support * wide_.h_cap() * skin) : width;
+      grid_.build(P.x, P.size(), sweep / 3.0);
+      rep.density = solver_.solve(P, grid_, ghosts_.weight.empty() ? nullptr : ghosts_.weight.data());
+      if (K::support * rep.density.h_max <= width || attempt == 4) break;
+      width = K::support * rep.density.h_max * skin;
+    }
+    rep.ghosts = P.n_ghost();
+    if (rep.density.failures > 0)
+      rep.fault = ParticleFault{static_cast<std::size_t>(rep.density.first_failure), "h solve",
+                                fmt::format("the density/smoothing-length iteration did not converge in {} steps "
+                                            "({} particles failed)",
+                                            cfg_.density.max_iterations, rep.density.failures),
+                                {}};
+
+    if (auto fault = apply_eos(P)) rep.fault = fault;
+    // The ghosts' state: copies first (a boundary that averages the fluid sees its images),
+    // then the boundaries' own, then the copies of those.
+    for (auto* b : boundaries_) b->refresh_images(P, ghosts_);
+    bool changed = false;
+    for (auto* b : boundaries_) changed |= b->after_density(P, ghosts_, grid_);
+    if (changed)
+      for (auto* b : boundaries_) b->refresh_images(P, ghosts_);
+
+    fill_pair_cache<K, D>(P, cache_);
+    if (f.dudt.size() != P.n_real || (with_mass && f.dmdt.size() != P.n_real)) f.resize(P.n_real, with_mass);
+    forces_->prepare(ctx, P);
+    wide_.build(P, grid_, K::support, WideNeighbours::choose_cap(P, rep.density.h_max));
+    PairSplit split;
+    if (auto* w = wall_probe_) {
+      mark_images_across(*w, P);
+      wall_a_.resize(P.n_real);
+      wall_unit_.resize(P.n_real);
+      split = {wall_mask_.data(), w->axis, wall_a_.data(), wall_unit_.data()};
+    }
+    const NeighbourWeights weights{ghosts_.weight.empty() ? nullptr : ghosts_.weight.data(),
+                                   ghosts_.no_mass.empty() ? nullptr : ghosts_.no_mass.data()};
+    forces_->run(P, grid_, cache_, wide_, f, split, weights);
+    const ForceStage<D> stage{grid_, cache_, ghosts_, forces_->trades()};
+    for (auto* b : boundaries_) b->after_forces(P, f, stage);
+    if (auto* w = wall_probe_) (ctx.stage == Stage::Half ? w->at_half : w->at_full) = w->load(P.m, wall_a_, wall_unit_, P.n_real);
+    forces_->complete(ctx, P);
+    return rep;
+  }
+
+ private:
+  // Drops the last evaluation's ghosts; each boundary appends its own, in list order.
+  void add_ghosts(Particles<D>& P, const GhostRequest& req, EvalReport& rep) {
+    P.resize(P.n_real);
+    ghosts_.reset(P.n_real);
+    for (auto* b : boundaries_) {
+      b->add_ghosts(P, ghosts_, req, rep);
+      ghosts_.grow(P.size());
+    }
+  }
+
+  // The entries through which the measured wall pushes the fluid: its images (their
+  // periodic copies included).
+  void mark_images_across(const WallForceProbe& w, const Particles<D>& P) {
+    wall_mask_.assign(P.size(), 0);
+    const auto face = static_cast<std::int8_t>(2 * w.axis + w.side);
+    for (std::size_t k = 0; k < ghosts_.face.size(); ++k)
+      if (ghosts_.face[k] == face) wall_mask_[P.n_real + k] = 1;
+  }
+
+  // h(t + dt) ~ h exp(-dt (dn/dt) / (D n)) from h ~ n^(-1/D): a good start saves Newton steps.
+  void predict_h(Particles<D>& P, double elapsed) const {
+    if (elapsed <= 0.0) return;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < P.n_real; ++i) {
+      const double rate = -elapsed * P.dndt[i] / (D * P.n[i]);
+      P.h[i] *= std::exp(std::clamp(rate, -0.5, 0.5));
+    }
+  }
+
+  std::optional<ParticleFault> apply_eos(Particles<D>& P) const {
+    bad_.assign(P.n_real, 0);
+    std::size_t nbad = 0;
+#pragma omp parallel for schedule(static) reduction(+ : nbad)
+    for (std::size_t i = 0; i < P.n_real; ++i) {
+      const Eos& eos = *materials_[P.material[i]].eos;
+      if (eos.inadmissible(P.rho[i], P.u[i])) {
+        bad_[i] = 1;
+        ++nbad;
+        P.p[i] = 0.0;
+        P.c[i] = 0.0;
+        continue;
+      }
+      const PressureSound ps = eos.evaluate(P.rho[i], P.u[i]);
+      P.p[i] = ps.p;
+      P.c[i] = ps.c;
+    }
+    if (nbad == 0) return std::nullopt;
+    std::optional<ParticleFault> fault;
+    for (std::size_t i = 0; i < P.n_real; ++i) {
+      if (!bad_[i]) continue;
+      if (fault) {
+        fault->others.push_back(i);
+        continue;
+      }
+      const Material& mat = materials_[P.material[i]];
+      fault = ParticleFault{i, "equation of state",
+                            std::string(mat.eos->kind()) + " state outside the model: " + *mat.eos->inadmissible(P.rho[i], P.u[i]),
+                            {}};
+    }
+    return fault;
+  }
+
+  // Re-sorts the real particles in the cell order of the last grid, so that neighbours sit
+  // close in memory. Ghost entries of the order are skipped; they are rebuilt next.
+  void reorder(Particles<D>& P) {
+    if (grid_.order().empty()) return;
+    order_.clear();
+    for (std::uint32_t k : grid_.order())
+      if (k < P.n_real) order_.push_back(k);
+    if (order_.size() != P.n_real) return;  // grid is stale (particle count changed)
+    P.permute_real(order_);
+  }
+
+  EvaluatorConfig cfg_;
+  DensityHSolver<D, K> solver_;
+  const MaterialTable& materials_;
+  std::vector<Boundary<D>*> boundaries_;
+  WallForceProbe* wall_probe_;
+  std::unique_ptr<PairForces<D, K>> forces_;
+  GhostTable ghosts_;
+  CellGrid<D> grid_;
+  PairCache cache_;
+  WideNeighbours wide_;
+  std::vector<std::uint32_t> order_;
+  std::vector<std::uint8_t> wall_mask_;  // with a measured wall only
+  std::vector<double> wall_a_, wall_unit_;
+  mutable std::vector<std::uint8_t> bad_;
+  long full_evaluations_ = 0;
+};
+
+}  // namespace
+
+template <int D>
+std::unique_ptr<Evaluator<D>> make_evaluator(const EvaluatorConfig& cfg, const MaterialTable& materials,
+                                             std::vector<Boundary<D>*> boundaries, WallForceProbe* wall_probe) {
+  switch (cfg.kernel) {
+    case KernelType::WendlandC6:
+      return std::make_unique<EvaluatorOf<D, WendlandC6<D>>>(cfg, materials, std::move(boundaries), wall_probe);
+    case KernelType::CubicSpline:
+      return std::make_unique<EvaluatorOf<D, CubicSpline<D>>>(cfg, materials, std::move(boundaries), wall_probe);
+  }
+  throw std::logic_error("unknown kernel");
+}
+
+template std::unique_ptr<Evaluator<1>> make_evaluator<1>(const EvaluatorConfig&, const MaterialTable&,
+                                                         std::vector<Boundary<1>*>, WallForceProbe*);
+template std::unique_ptr<Evaluator<2>> make_evaluator<2>(const EvaluatorConfig&, const MaterialTable&,
+                                                         std::vector<Boundary<2>*>, WallForceProbe*);
+
+}  // namespace bsph

@@ -1,0 +1,35 @@
+#pragma once
+// One step of the predictor-corrector (Eqs. 32-34) as the driver, the tests and the benchmark
+// all take it: both evaluations, each told its stage, the time of the state it evaluates and
+// the time since the previous one. The evaluation at the full step may re-sort the particles
+// (no integrator state is live then).
+#include <utility>
+
+#include "sim/evaluator.hpp"
+#include "sph/predictor_corrector.hpp"
+
+namespace bsph {
+
+// The evaluation at the start of a run (time t), before any step.
+template <int D>
+EvalReport first_evaluation(Evaluator<D>& eval, Particles<D>& P, Derivatives<D>& f, double t) {
+  return eval.evaluate(P, f, EvalContext{.stage = Stage::Full, .elapsed = 0.0, .time = t, .may_reorder = false, .first = true});
+}
+
+// Advances P from time t by dt; f holds the derivatives at the current state on entry and at
+// the new one on exit. on_evaluation(EvalReport&&) receives each evaluation's report as it
+// comes (the driver stops at a fault there, before the step goes on).
+template <int D, class OnEvaluation>
+void step_once(Evaluator<D>& eval, PredictorCorrector<D>& integrator, Particles<D>& P, Derivatives<D>& f, double t,
+               double dt, OnEvaluation&& on_evaluation) {
+  integrator.step(P, f, dt, [&](Stage stage, double elapsed) {
+    on_evaluation(eval.evaluate(P, f,
+                                EvalContext{.stage = stage,
+                                            .elapsed = elapsed,
+                                            .time = t + (stage == Stage::Full ? dt : 0.5 * dt),
+                                            .may_reorder = stage == Stage::Full,
+                                            .first = false}));
+  });
+}
+
+}  // namespace bsph
