@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# C as well as CXX: VTK's bundled FindHDF5 runs a C try_compile (docs/build-notes).
+# C as well as CXX: VTK's bundled FindHDF5 runs a C try_compile.
 project(blastsph VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -21,7 +21,8 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-# The VTK inside ParaView: the only one that can live beside python3-paraview (build-notes).
+# The VTK inside ParaView: Debian 12's libvtk9-dev needs python3-vtk9, which conflicts with
+# python3-paraview (pvpython, pvbatch), so the solver builds against ParaView's own VTK 9.2.
 find_package(VTK REQUIRED CONFIG
              COMPONENTS CommonCore CommonDataModel IOXML
              PATHS /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk NO_DEFAULT_PATH)

@@ -34,7 +34,7 @@ def nearest_snapshot(run, t):
 def render(run, out, color, times, size):
     state = os.path.join(run, "state.py")
     if not os.path.exists(state):
-        br.fail("%s has no state.py (runs by blastsph from issue 7 on write one; rerun it)" % run)
+        br.fail("%s has no state.py (runs by a blastsph older than the state scripts lack one; rerun it)" % run)
     argv = [state, "--png", out, "--color", color]
     if times:
         argv += ["--times"] + ["%.17g" % t for t in times]

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake git
   # solver libraries
   libeigen3-dev libtomlplusplus-dev libcli11-dev libfmt-dev libspdlog-dev nlohmann-json3-dev
-  # VTK comes from ParaView's own copy (build-notes: libvtk9-dev conflicts with python3-paraview)
+  # VTK comes from ParaView's own copy (libvtk9-dev's python3-vtk9 conflicts with python3-paraview)
   paraview-dev python3-paraview
   # geometry tool
   libcgal-dev

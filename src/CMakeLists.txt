@@ -23,6 +23,15 @@ add_library(blastsph_core STATIC
   sim/reference_errors.cpp
   sim/simulation.cpp
 )
+# The force loop inlines every term of a pair (and Eigen's small products) into one body.
+# GCC limits how much a file may grow by inlining (40 % by default); a file of 27 loops
+# reaches that limit and leaves the larger terms as calls, costing ~8 % of a trap run's
+# instructions (docs/performance.md, "Build"), so these files may grow further.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(sim/pair_forces_cubic_spline_1d.cpp sim/pair_forces_cubic_spline_2d.cpp
+                              sim/pair_forces_wendland_c6_1d.cpp sim/pair_forces_wendland_c6_2d.cpp
+                              PROPERTIES COMPILE_OPTIONS "--param=inline-unit-growth=1000;--param=large-stack-frame-growth=10000")
+endif()
 target_include_directories(blastsph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # nlohmann_json: the pieces write their own part of summary.json (header-only).
 target_link_libraries(blastsph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json)

@@ -10,15 +10,15 @@ function(blastsph_test name)
 endfunction()
 
 blastsph_test(sph_tests sph/kernel_test.cpp sph/neighbour_search_test.cpp sph/density_h_test.cpp
-              sph/pair_loop_test.cpp)
+              sph/pair_loop_test.cpp sph/particle_fields_test.cpp)
 blastsph_test(physics_tests physics/conservation_test.cpp physics/switch_test.cpp
-              physics/multimass_test.cpp)
+              physics/multimass_test.cpp physics/term_test.cpp)
 blastsph_test(materials_tests materials/eos_test.cpp)
 blastsph_test(boundaries_tests boundaries/skew_gradient_walls_test.cpp boundaries/obstacle_mirrors_test.cpp
-              boundaries/image_exchange_return_test.cpp)
+              boundaries/image_exchange_return_test.cpp boundaries/boundary_hooks_test.cpp)
 blastsph_test(diagnostics_tests diagnostics/riemann_exact_test.cpp diagnostics/sedov_exact_test.cpp
               diagnostics/two_shock_theory_test.cpp diagnostics/stillness_test.cpp)
-blastsph_test(io_tests io/scene_validation_test.cpp io/cli_test.cpp)
+blastsph_test(io_tests io/scene_validation_test.cpp io/cli_test.cpp io/output_doc_test.cpp)
 blastsph_test(integration_tests integration/sod_test.cpp integration/determinism_test.cpp integration/guard_test.cpp
               integration/stability_test.cpp integration/interface_test.cpp
               integration/gauge_test.cpp integration/open_boundary_test.cpp integration/trap_test.cpp)
@@ -48,7 +48,7 @@ add_test(NAME paraview_reads_vtp
          COMMAND ${PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/read_back.py ${readback_dir} 250 3
                  velocity density pressure material id kind)
 set_tests_properties(paraview_reads_vtp PROPERTIES FIXTURES_REQUIRED readback TIMEOUT 120)
-# ParaView post-processing (issue 7): two tiny runs, then each run's state.py under pvbatch
+# ParaView post-processing: two tiny runs, then each run's state.py under pvbatch
 # (offscreen in xvfb) and every paraview/ script on their output.
 find_program(XVFB_RUN xvfb-run REQUIRED)
 find_program(PVBATCH pvbatch REQUIRED)

@@ -11,10 +11,11 @@
 //   add_ghosts      before the neighbour search: neighbour-only entries are appended
 //                   (buffers, wall particles, mirror images); a boundary sees the ghosts of
 //                   those before it in the list, which is how the box's faces image them
-//   refresh_images  after density and EOS, before and after `after_density`: ghosts that
-//                   copy another entry take its new state (the box's images)
 //   after_density   after density and EOS: ghosts of a state of their own get it (obstacle
 //                   images, skew-gradient walls)
+//   refresh_images  after that: ghosts that copy another entry take its new state (the box's
+//                   images); also before it, when a boundary's after_density reads images
+//                   (reads_images: the skew-gradient walls average the fluid's)
 //   after_forces    after the pair forces: corrections to the reals' rates (the mass the
 //                   multimass correction traded with obstacle images goes back)
 //   summarize       at the end: its part of summary.json, and lines of the console report
@@ -67,9 +68,10 @@ class Boundary {
   // Throws std::runtime_error when it cannot image the reach it is given (a smoothing length
   // grown past the box): the evaluation then stops at a fault.
   virtual void add_ghosts(Particles<D>&, GhostTable&, const GhostRequest&, EvalReport&) {}
-  virtual void refresh_images(Particles<D>&, GhostTable&) const {}
-  // Returns whether it changed the state of its ghosts (then the images are refreshed again).
+  // Returns whether it changed the state of its ghosts (the images are refreshed after).
   virtual bool after_density(Particles<D>&, GhostTable&, const CellGrid<D>&) { return false; }
+  virtual bool reads_images() const { return false; }
+  virtual void refresh_images(Particles<D>&, GhostTable&) const {}
   virtual void after_forces(const Particles<D>&, Derivatives<D>&, const ForceStage<D>&) {}
   virtual void summarize(nlohmann::json&, std::vector<std::string>& /*report*/) const {}
 };

@@ -92,6 +92,7 @@ class SkewGradientWalls final : public Boundary<D> {  // made for D = 2 only: ob
 
   void add_ghosts(Particles<D>& P, GhostTable& ghosts, const GhostRequest&, EvalReport&) override;
   bool after_density(Particles<D>& P, GhostTable& ghosts, const CellGrid<D>& grid) override;
+  bool reads_images() const override { return true; }  // the fluid's images across the box's faces
   void summarize(nlohmann::json& summary, std::vector<std::string>& report) const override;
 
   // Appends every wall and virtual particle, with the state of the last update, as

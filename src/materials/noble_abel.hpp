@@ -1,6 +1,6 @@
 #pragma once
 // Noble-Abel pseudo-gas for wet aqueous foam, Eqs. (19)-(22) read with a covolume
-// (physics-notes): the liquid, a fraction alpha_f0 of the volume at rest, is incompressible
+// (docs/decisions.md, "Aqueous foam: the liquid fraction as a covolume"): the liquid, a fraction alpha_f0 of the volume at rest, is incompressible
 // on the scales of interest, so it acts as a covolume b = alpha_f0 / rho_f0 per unit mass:
 //   p = (gamma_f - 1) rho u / (1 - b rho),   c^2 = gamma_f p / (rho (1 - b rho)).
 // At rest (alpha_f0 = 0.1, rho_f0 = 100.9 kg/m^3, gamma_f = 1.441, p = 1e5 Pa) c = 40 m/s; the

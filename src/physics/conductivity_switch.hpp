@@ -2,7 +2,7 @@
 // The artificial-conductivity switch of the paper, Eqs. (13)-(15), implemented as written:
 //   kappa_loc = kappa_max h^2 A / (h^2 A + eps_kappa v_sig^2),
 //   A = max(-R |grad u|^. / sqrt(u), 0),  |grad u|^. = (|grad u|^n - |grad u|^(n-1)) / dt,
-// with v_sig,e read as v_sig (physics-notes). kappa jumps up to kappa_loc and otherwise
+// with v_sig,e read as the signal speed v_sig of Eq. (11) (the paper does not define it). kappa jumps up to kappa_loc and otherwise
 // relaxes towards it with tau = h / (decay v_sig), integrated exactly over the step.
 // R is Cullen & Dehnen's sign-weighted neighbour sum (see the switch probe): -R > 0 where
 // most neighbours are being compressed.

@@ -27,7 +27,9 @@ class EvaluatorOf final : public Evaluator<D> {
         materials_(materials),
         boundaries_(std::move(boundaries)),
         wall_probe_(wall_probe),
-        forces_(make_pair_forces<D, K>(cfg.terms)) {}
+        forces_(make_pair_forces<D, K>(cfg.terms)) {
+    for (auto* b : boundaries_) reads_images_ |= b->reads_images();
+  }
 
   EvalReport evaluate(Particles<D>& P, Derivatives<D>& f, const EvalContext& ctx) override {
     EvalReport rep;
@@ -74,12 +76,13 @@ class EvaluatorOf final : public Evaluator<D> {
                                 {}};
 
     if (auto fault = apply_eos(P)) rep.fault = fault;
-    // The ghosts' state: copies first (a boundary that averages the fluid sees its images),
-    // then the boundaries' own, then the copies of those.
-    for (auto* b : boundaries_) b->refresh_images(P, ghosts_);
+    // The ghosts' state: the boundaries' own, then the copies of every entry (also before,
+    // for a boundary that averages the fluid's images).
+    if (reads_images_)
+      for (auto* b : boundaries_) b->refresh_images(P, ghosts_);
     bool changed = false;
     for (auto* b : boundaries_) changed |= b->after_density(P, ghosts_, grid_);
-    if (changed)
+    if (changed || !reads_images_)
       for (auto* b : boundaries_) b->refresh_images(P, ghosts_);
 
     fill_pair_cache<K, D>(P, cache_);
@@ -183,6 +186,7 @@ class EvaluatorOf final : public Evaluator<D> {
   std::vector<Boundary<D>*> boundaries_;
   WallForceProbe* wall_probe_;
   std::unique_ptr<PairForces<D, K>> forces_;
+  bool reads_images_ = false;  // some boundary's after_density reads the images
   GhostTable ghosts_;
   CellGrid<D> grid_;
   PairCache cache_;

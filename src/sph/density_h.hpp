@@ -3,8 +3,8 @@
 //   n_i = sum_j W(r_ij, h_i),  V_i = 1/n_i,  rho_i = m_i n_i,  h_i = eta V_i^(1/D).
 // The root of F(h) = n(h) h^D - eta^D is unique (n h^D grows monotonically with h), so a
 // Newton step safeguarded by a bisection bracket always converges. F'(h) = D n h^(D-1) Omega
-// with the grad-h term Omega_i = 1 + h_i/(D n_i) sum_j dW_ij/dh_i (Eq. 5 in this form,
-// physics-notes), so the Newton step costs nothing beyond the sums the solve needs anyway.
+// with the grad-h term Omega_i = 1 + h_i/(D n_i) sum_j dW_ij/dh_i (Eq. 5 in the number-density
+// form: h = eta n^(-1/D) gives dh/dn = -h/(D n)), so the Newton step costs nothing beyond the sums the solve needs anyway.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

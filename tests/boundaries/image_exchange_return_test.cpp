@@ -98,7 +98,9 @@ TEST(ImageExchangeReturn, MassAndEnergyTradedWithImagesAreConserved) {
   const Rates before = totals(P, r);
   ASSERT_GT(before.scale, 0.0);
   // What the images take is not given back: mass is not conserved.
-  EXPECT_GT(std::abs(before.mass), 1e-5 * before.scale);  // 3.3e-4 of it here
+  // Bounds: docs/validation.md, "Obstacles: geometry tool, mirror-image surfaces, skew-gradient walls (cases/trap/)",
+  // item "Mass in the foam runs" (the measured imbalance without the return).
+  EXPECT_GT(std::abs(before.mass), 1e-5 * before.scale);
 
   GhostTable own;  // no box ghosts: every ghost is its own
   own.reset(P.n_real);

@@ -146,7 +146,8 @@ TEST_P(ToroTable43, StarStateMatchesPublishedDigits) {
   if (row.u != nullptr) {
     EXPECT_TRUE(MatchesPrinted(star.u, row.u));
   } else {
-    // Published as 0. The brief's 1e-5 absolute; by symmetry it is in fact exactly zero.
+    // Published as 0: held to 1e-5 absolute, and since by symmetry it is in fact exactly zero,
+    // exactly.
     EXPECT_NEAR(star.u, 0.0, 1e-5);
     EXPECT_EQ(star.u, 0.0);
   }
@@ -366,7 +367,7 @@ TEST(RankineHugoniot, RightShockOfToroTest1) {
   const ExactSolver s(left, kIdeal, right, kIdeal);
   ASSERT_EQ(s.star().right, Wave::Shock);
   const double shock = s.right_wave_speed();
-  // The brief's check: mass flux rho (u - S) equal on both sides.
+  // The mass flux rho (u - S) is equal on both sides of the shock.
   const State behind = s.sample(shock - 1e-9), ahead = s.sample(shock + 1e-9);
   ExpectSameState(ahead, right);
   EXPECT_NEAR(behind.rho * (behind.u - shock), ahead.rho * (ahead.u - shock),

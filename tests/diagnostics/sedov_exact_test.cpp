@@ -98,11 +98,10 @@ TEST(SedovExact, InternalEnergyIntegralMatchesKammTimmesTable4ToItsQuadratureAcc
   }
 }
 
-// alpha for gamma = 1.4 to the six digits the two internally consistent sources give:
-// spherical 0.851072 (KT's standard test), cylindrical 0.984074 (the value quoted with this
-// module's brief; KT Table 4's 0.984041 carries its J2 error, see above), planar 0.538743
-// (no correct six-digit value was found in print; KT Table 4's 0.538548 carries the J2
-// error). All three agree with a direct ODE integration to 1e-8.
+// alpha for gamma = 1.4 to six digits: spherical 0.851072 (KT's standard test), cylindrical
+// 0.984074 (KT Table 4's 0.984041 carries its J2 error, see above), planar 0.538743 (no
+// correct six-digit value was found in print; KT Table 4's 0.538548 carries the J2 error).
+// All three agree with a direct ODE integration to 1e-8.
 TEST(SedovExact, AlphaGamma14AllGeometries) {
   EXPECT_NEAR(SedovSolution(1, 1.4, 1.0, 1.0).alpha(), 0.538743, 0.5e-6);
   EXPECT_NEAR(SedovSolution(2, 1.4, 1.0, 1.0).alpha(), 0.984074, 0.5e-6);

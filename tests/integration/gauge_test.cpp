@@ -25,10 +25,11 @@ TEST(Gauges, TimeTheShockAndHoldTheStateAtTheWalls) {
   ASSERT_EQ(s["status"], "completed");
   const auto& g = s["gauges"];
 
-  // Arrival at 10 % of the rise: the foot of the smoothed shock comes early by about two
-  // spacings of shock travel at every resolution (measured -2.12, -1.96, -1.95 dx at dx
-  // 0.005, 0.0025, 0.00125: first order in time); bound 2.2 dx. The peak is the
-  // post-shock pressure 0.30313 with the scheme's overshoot (measured +1.06 %; bound 1.2 %).
+  // Arrival at 10 % of the rise: the foot of the smoothed shock comes early by a nearly fixed
+  // number of spacings of shock travel at every resolution (first order in time); bound
+  // 2.2 dx. The peak is the post-shock pressure 0.30313 with the scheme's overshoot; bound
+  // 1.2 %.
+  // Bounds: docs/validation.md, "Sod's shock tube (cases/sod_1d.toml, cases/sod_2d.toml)".
   const double exact = 0.2 / 1.75216, dx = 0.0025, speed = 1.75216;
   const double ta = g["G"]["arrival_time_s"].get<double>();
   RecordProperty("arrival_error", std::to_string(ta - exact));

@@ -1,10 +1,12 @@
-// Material interfaces (bench/interface_convergence.sh, docs/validation.md):
+// Material interfaces (bench/interface_convergence.sh):
 //  - two-material shock tubes (air into aqueous foam, air into polystyrene foam) at the
 //    smallest resolution of their convergence study: completion, positivity, L1 errors against
 //    the exact two-material Riemann solution and the transmitted shock's position within the
 //    measured values + 10 %;
 //  - the density-ratio-100 contact advected through a periodic box: the pressure blip of the
 //    corrected run within its measured value + 10 %, and below the uncorrected run's.
+// Bounds: docs/validation.md, "Material interfaces (cases/materials/, cases/stability/water_air_tube.toml)";
+// the Sembian tube's: docs/validation.md, "The aqueous-foam tube of Sec. III A (cases/validation/sembian_foam_tube.toml)".
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,12 +48,11 @@ TEST_P(TwoMaterialTube, MatchesTheExactRiemannSolution) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, TwoMaterialTube,
     testing::Values(
-        // measured at dx 2e-3: density 0.6888, velocity 0.7255, pressure 4773, internal_energy 826.9;
-        // right_shock_x_error 4.13e-4 m (0.21 dx); energy drift 3.95e-7
+        // Bounds: the mm_on 2e-3 row and the transmitted shock's position + 10 %, the energy
+        // drift x 2.
         Tube{"materials/air_aqueous_foam_tube.toml", 2e-3,
              {{"density", 0.758}, {"velocity", 0.798}, {"pressure", 5250.0}, {"internal_energy", 910.0}}, 4.6e-4, 8e-7},
-        // measured at dx 2e-3: density 0.0978, velocity 0.8163, pressure 9154, internal_energy 316.1;
-        // right_shock_x_error -1.07e-4 m; energy drift 4.46e-6
+        // Bounds: as above.
         Tube{"materials/air_polystyrene_tube.toml", 2e-3,
              {{"density", 0.108}, {"velocity", 0.898}, {"pressure", 10070.0}, {"internal_energy", 348.0}}, 1.2e-4, 9e-6}),
     [](const testing::TestParamInfo<Tube>& info) {
@@ -59,8 +60,9 @@ INSTANTIATE_TEST_SUITE_P(
       return n.substr(0, n.find('.'));
     });
 
-// Measured (seed 1 of bench/interface_convergence.sh): max |p/p0 - 1| 0.389 with the correction,
-// 0.736 without; L1 pressure 0.0279 and 0.0347.
+// The scene as shipped is seed 1 of bench/interface_convergence.sh. Bounds: the corrected
+// run's max |p/p0 - 1| and L1 pressure + 10 %:
+// docs/validation.md, "Material interfaces (cases/materials/, cases/stability/water_air_tube.toml)".
 TEST(ContactAdvection, CorrectionBoundsThePressureBlip) {
   const auto on = run_case("cases/validation/contact_advection.toml", {});
   const auto off = run_case("cases/validation/contact_advection.toml", {"multimass.enabled=false"});
@@ -80,9 +82,9 @@ TEST(ContactAdvection, CorrectionBoundsThePressureBlip) {
 
 // The aqueous-foam tube of Sec. III A at 650 particles (8x the paper's spacing), to 0.35 ms:
 // 2 cm of foam against the end wall delays the blast's arrival at S3 and raises the wall's
-// peak. Measured (scripts/sembian_sweep.sh settings): S3 arrival 0.2293 ms without foam,
-// 0.2962 ms with (0.2160 and 0.2783 at 1300 particles); S1 arrival 0.0996 ms in both;
-// S3 peak 73.4 and 187.7 bar. Bounds: the delay within 10 %, S1 within 2 %, peak ratio > 2.
+// peak (scripts/sembian_sweep.sh settings). Bounds: the measured delay within 10 %, the S1
+// arrival within 2 %, peak ratio > 2; the measured values, the 650-particle row:
+// docs/validation.md, "The aqueous-foam tube of Sec. III A (cases/validation/sembian_foam_tube.toml)".
 TEST(SembianFoamTube, FoamDelaysTheArrivalAtTheWall) {
   const std::vector<std::string> coarse{"resolution.spacing=5.5076923e-4", "scene.end_time=3.5e-4"};
   auto no_foam = coarse;

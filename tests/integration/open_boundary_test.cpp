@@ -7,7 +7,8 @@
 //    is the Rankine-Hugoniot reflected pressure;
 //  - the planar base case at its coarsest resolution: t_a, f_max and I_w(2 ms) within the
 //    bounds of its convergence runs; the 2D scene agrees with the 1D one.
-// Measured values are in the comments; bounds are those + 10 % unless said otherwise.
+// Bounds: docs/validation.md, "Open boundaries and the planar base case (cases/planar/)";
+// they are the measured values + 10 % unless said otherwise.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,8 +23,8 @@ namespace {
 using test::read_text;
 using test::run_case;
 
-// 200 m/s through 1 m, 5 passes. Measured: density within [0.99918, 1.0006], pressure within
-// 0.12 % of 1e5, 100 particles at every step (as many enter as leave).
+// 200 m/s through 1 m, 5 passes; as many particles enter as leave. Bounds: about a fifth above
+// the measured density and pressure deviations, and one particle either way.
 TEST(OpenBoundaries, SteadyStreamStaysSteady) {
   test::Stepper<1> st(read_text(test::source_path("cases/validation/steady_inflow.toml")));
   double worst_rho = 0.0, worst_p = 0.0;
@@ -46,8 +47,7 @@ TEST(OpenBoundaries, SteadyStreamStaysSteady) {
   EXPECT_LE(nmax, 101u);
 }
 
-// Measured at dx 2.5e-3: L1 density 7.895e-3, pressure 2143 Pa, velocity 1.825 m/s; shock
-// position +4.75e-4 m (0.19 dx).
+// At dx 2.5e-3. Bounds: the measured L1 errors and shock position + 10 %.
 TEST(OpenBoundaries, StepInflowDrivesTheRankineHugoniotShock) {
   const auto s = run_case("cases/validation/step_inflow.toml", {});
   ASSERT_EQ(s["status"], "completed");
@@ -62,8 +62,8 @@ TEST(OpenBoundaries, StepInflowDrivesTheRankineHugoniotShock) {
 }
 
 // A weak Riemann problem (p 0.11 | 0.1) whose shock leaves through x = 0.5 by t = 0.6: L1
-// pressure over [0, 0.5] against the exact solution. Measured: 2.75e-4 with the outflow,
-// 1.56e-3 with a mirror wall there, 9.6e-5 in a domain long enough that nothing returns.
+// pressure over [0, 0.5] against the exact solution, with the outflow and with a mirror wall
+// there. Bounds: the outflow's measured value + 10 %, and below 0.3 of the mirror wall's.
 TEST(OpenBoundaries, OutflowLetsAWeakWaveLeave) {
   const std::vector<std::string> weak{"region[0].density=0.1375", "region[0].pressure=0.11", "scene.end_time=0.6",
                                       "reference.window=[0.0,0.5]"};
@@ -79,8 +79,8 @@ TEST(OpenBoundaries, OutflowLetsAWeakWaveLeave) {
 
 // A uniform state at rest at p = 3e5 in a 2D box, walls at x: the load above p0 is exactly
 // (p - p0) A, A the wall's area as the particles see it, which differs from H by the
-// lattice's quadrature of the pressure integral (measured A / H - 1: -2.525e-4 Wendland C6,
-// +4.27e-5 cubic spline at dx 0.005).
+// lattice's quadrature of the pressure integral (A / H - 1 for both kernels, measured:
+// docs/validation.md, "Open boundaries and the planar base case (cases/planar/)").
 TEST(WallLoad, UniformStateGivesPressureTimesHeight) {
   const std::string scene = R"([scene]
 name = "uniform"
@@ -118,10 +118,10 @@ p0 = 1.0e5
 }
 
 // A Mach 9.4 shock reflecting from the wall (cases/stability/mach9_reflection.toml): once the
-// reflected shock has left, the load is the Rankine-Hugoniot reflected pressure. Measured
-// (load / (p_r - p0) - 1 at the end): -1.4e-4, -3.8e-5, +5.8e-4 at dx 2e-3, 1e-3, 5e-4 (the
-// bound, 1e-3, holds at all three); the peak at the reflection overshoots by 6.0-7.2 %
-// (start-up). The pressure sampled at the wall instead was 3.8 % high at every dx.
+// reflected shock has left, the load is the Rankine-Hugoniot reflected pressure; the peak at
+// the reflection overshoots (start-up). The bound on load / (p_r - p0) - 1, 1e-3, holds at
+// the three spacings measured; the pressure sampled at the wall instead was a few percent
+// high at every dx.
 TEST(WallLoad, ReflectedShockGivesTheRankineHugoniotPressure) {
   const auto s = run_case("cases/stability/mach9_reflection.toml",
                           {"resolution.spacing=2e-3", "wall_load.face=\"x_max\"", "wall_load.p0=1e5"});
@@ -132,11 +132,9 @@ TEST(WallLoad, ReflectedShockGivesTheRankineHugoniotPressure) {
   EXPECT_NEAR(w["f_end_N_per_m"].get<double>(), pr - 1e5, 1e-3 * (pr - 1e5));
 }
 
-// The planar base case in 1D at 8e-3 (cases/planar/unprotected_1d.toml). Measured at dx 8e-3,
-// 4e-3, 2e-3, 1e-3: t_a 0.3146, 0.3160, 0.3167, 0.3170 ms; f_max 6.016e6, 6.158e6, 6.228e6,
-// 6.265e6 N/m; I_w(2 ms) 1521.3, 1502.8, 1492.5, 1487.0 N s/m (paper, Table II: 0.315 ms,
-// 5.95e6, 1495.2). Bounds: the measured value at 8e-3 within a third of its distance to the
-// 2e-3 value, or 0.5 %, whichever is more.
+// The planar base case in 1D at 8e-3 (cases/planar/unprotected_1d.toml). Bounds: the measured
+// value at 8e-3 within a third of its distance to the 2e-3 value, or 0.5 %, whichever is more
+// (the 1D rows of the planar base case's table).
 TEST(PlanarBaseCase, ArrivalPeakAndImpulseAtTheWall) {
   const auto s = run_case("cases/planar/unprotected_1d.toml", {"resolution.spacing=8e-3"});
   ASSERT_EQ(s["status"], "completed");
@@ -153,11 +151,10 @@ TEST(PlanarBaseCase, ArrivalPeakAndImpulseAtTheWall) {
 }
 
 // The base case is one-dimensional: the 2D scene (15 rows, periodic in y) must give the 1D
-// scene's wall load at the same spacing. Measured (2D / 1D - 1) at dx 8e-3: t_a -0.47 %,
-// I_w(2 ms) +0.027 %, f_max -5.7 %; at 4e-3 (12-row strip): -0.20 %, +0.014 %, -3.7 % (the
-// 2D peak is smoother and the gap closes with dx, docs/validation.md). Bounds: those at 8e-3
-// with a margin of about a tenth (I_w: 0.1 %). Before the inflow columns were made isotropic
-// the 2D arrival was 8 % early and the impulse 8 % high: this test catches that.
+// scene's wall load at the same spacing (the 2D peak is smoother, and the gap closes with dx).
+// Bounds: the measured gaps (2D / 1D - 1) at 8e-3 with a margin of about a tenth (I_w: 0.1 %).
+// Before the inflow columns were made isotropic the 2D arrival was early and the impulse high
+// by far more: this test catches that.
 TEST(PlanarBaseCase, TwoDimensionalRunAgreesWithTheOneDimensional) {
   const auto s1 = run_case("cases/planar/unprotected_1d.toml", {"resolution.spacing=8e-3"});
   const auto s2 = run_case("cases/planar/unprotected.toml", {"resolution.spacing=8e-3"});
@@ -176,9 +173,9 @@ TEST(PlanarBaseCase, TwoDimensionalRunAgreesWithTheOneDimensional) {
 
 // The multimass correction trades no mass with the inflow buffer's particles, whose mass is
 // prescribed: once the foam's mass differences spread through the air back to x_min, those
-// trades leaked mass out of the run's balance. Measured on the polystyrene barrier in 1D at dx
-// 1.2e-2: -1.5e-6 before, and in 2D -1.1e-2 (1.2e-2), -5.7e-3 (6e-3); the aqueous foam + trap
-// -6.6e-2 (docs/validation.md). The bound is the round-off bound of the tests above.
+// trades leaked mass out of the run's balance. The bound is the round-off bound of the tests
+// above; the balances before, in "Mass in the foam runs":
+// docs/validation.md, "Obstacles: geometry tool, mirror-image surfaces, skew-gradient walls (cases/trap/)".
 TEST(OpenBoundary, MultimassTradesNoMassWithTheInflowBuffer) {
   const auto s = run_case("cases/planar/polystyrene_foam_barrier_1d.toml", {"resolution.spacing=1.2e-2"});
   ASSERT_EQ(s["status"], "completed");

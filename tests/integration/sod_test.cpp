@@ -1,7 +1,8 @@
 // Sod's shock tube, cases/sod_1d.toml and cases/sod_2d.toml, against the exact Riemann
 // solution at t = 0.2, each at two resolutions. The bounds are the L1 errors measured in the
-// convergence runs of docs/validation.md plus 10 % (room for summation-order changes, not
-// for a change of the scheme); the finer run must also be clearly better than the coarser.
+// convergence runs plus 10 % (room for summation-order changes, not for a change of the
+// scheme); the finer run must also be clearly better than the coarser.
+// Bounds: docs/validation.md, "Sod's shock tube (cases/sod_1d.toml, cases/sod_2d.toml)".
 #include <gtest/gtest.h>
 
 #include "io/run_directory.hpp"
@@ -34,8 +35,9 @@ void expect_below(const L1& e, const L1& bound, const std::string& what) {
 }
 
 void expect_converging(const L1& coarse, const L1& fine) {
-  // First-order convergence at shocks gives a ratio near 0.5 per halving of dx; measured
-  // 0.53-0.67 (1D) and 0.59-0.63 (2D). 0.75 fails a scheme that stops converging.
+  // First-order convergence at shocks gives a ratio near 0.5 per halving of dx; 0.75 fails a
+  // scheme that stops converging. Measured ratios:
+  // docs/validation.md, "Sod's shock tube (cases/sod_1d.toml, cases/sod_2d.toml)".
   EXPECT_LT(fine.density, 0.75 * coarse.density);
   EXPECT_LT(fine.velocity, 0.75 * coarse.velocity);
   EXPECT_LT(fine.pressure, 0.75 * coarse.pressure);
@@ -46,11 +48,13 @@ TEST(Sod, OneDimensionalAgainstExactSolution) {
   nlohmann::json s;
   const L1 coarse = run_sod("cases/sod_1d.toml", 0.005);
   const L1 fine = run_sod("cases/sod_1d.toml", 0.0025, &s);
-  // measured: dx 0.005: 1.086e-2 1.717e-2 1.431e-2 4.082e-2; dx 0.0025: 5.801e-3 7.832e-3 7.349e-3 2.312e-2
+  // Bounds: docs/validation.md, "Sod's shock tube (cases/sod_1d.toml, cases/sod_2d.toml)",
+  // the sod_1d rows of 200 and 400 particles + 10 %.
   expect_below(coarse, {1.20e-2, 1.89e-2, 1.58e-2, 4.50e-2}, "dx = 0.005");
   expect_below(fine, {6.40e-3, 8.62e-3, 8.09e-3, 2.55e-2}, "dx = 0.0025");
   expect_converging(coarse, fine);
-  // Mirror walls do no work: energy is conserved up to the integrator's error (measured 5.2e-6).
+  // Mirror walls do no work: energy is conserved up to the integrator's error; the bound is
+  // about ten times the measured drift of the 400-particle row.
   EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), 5e-5);
   EXPECT_EQ(s["conservation"]["mass"]["relative_drift"].get<double>(), 0.0);
 }
@@ -59,11 +63,12 @@ TEST(Sod, TwoDimensionalTubeAgainstExactSolution) {
   nlohmann::json s;
   const L1 coarse = run_sod("cases/sod_2d.toml", 0.01);
   const L1 fine = run_sod("cases/sod_2d.toml", 0.005, &s);
-  // measured: dx 0.01: 1.454e-2 2.970e-2 2.017e-2 6.175e-2; dx 0.005: 8.547e-3 1.642e-2 1.155e-2 3.889e-2
+  // Bounds: docs/validation.md, "Sod's shock tube (cases/sod_1d.toml, cases/sod_2d.toml)",
+  // the sod_2d rows of 1000 and 4000 particles + 10 %; the drift's is about 8x the 4000 row's.
   expect_below(coarse, {1.60e-2, 3.27e-2, 2.22e-2, 6.80e-2}, "dx = 0.01");
   expect_below(fine, {9.40e-3, 1.81e-2, 1.27e-2, 4.28e-2}, "dx = 0.005");
   expect_converging(coarse, fine);
-  EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), 1e-4);  // measured 1.3e-5
+  EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), 1e-4);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // scene's spacing, drops the lattice cells the obstacles cover and makes their surfaces by
 // mirror images of the fluid (boundaries/obstacle_mirrors.hpp) or, where a test says so, by
 // the paper's skew-gradient wall particles (boundaries/skew_gradient_walls.hpp).
+// Bounds: docs/validation.md, "Obstacles: geometry tool, mirror-image surfaces, skew-gradient walls (cases/trap/)",
+// the item each test names.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,9 +17,9 @@ namespace {
 // The Mach 9.4 reflection with the wall at x = 1 m given as a polygon (the slab of
 // flat_wall.geometry.toml) against the same strip with a mirror x_max face at x = 1: both
 // lattices are the same at dx 5e-3 (1.1 and 1.0 m are whole numbers of spacings), so the two
-// runs differ only in the order of the sums. Measured: L1 errors equal to 1.5e-12
-// (relative), no particle ever inside; reflected pressure -0.15 % from exact (+0.25 % at
-// 8e-3, +0.14 % at 4e-3, docs/validation.md).
+// runs differ only in the order of the sums: their L1 errors agree to round-off, and no
+// particle is ever inside. The reflected pressure's bound, 1 %, is several times its measured
+// error at 8e-3, 5e-3 and 4e-3 (item "Flat wall as a polygon").
 TEST(FlatWallPolygon, ReflectsTheMach9ShockExactlyAsTheMirrorWall) {
   const std::vector<std::string> coarse{"resolution.spacing=5e-3"};
   const auto polygon = test::run_case("cases/trap/flat_wall_reflection.toml", coarse);
@@ -52,8 +54,8 @@ TEST(FlatWallPolygon, ReflectsTheMach9ShockExactlyAsTheMirrorWall) {
 // shock has crossed both arrays (0.45 ms). The surfaces hold: no particle is inside an
 // obstacle after any step. During the steps some are found just inside, at the wedges' acute
 // corners and tips, where images would fall outside the wedge and are dropped; they are put
-// back and counted. Measured: 37 of them, none deeper than 1.6e-4 m (0.02 dx), over 0.45 ms
-// (175 and 2.9e-4 m to 2 ms; docs/validation.md, "Obstacles"). The bounds are twice those.
+// back and counted. The bounds are twice the measured count and depth over 0.45 ms (item
+// "Under the Mach 9.4 blast").
 TEST(ShockTrap, HoldsTheMach9BlastAtCoarseResolution) {
   const auto s = test::run_case("cases/trap/shock_trap.toml", {"resolution.spacing=8e-3", "scene.end_time=4.5e-4"});
   ASSERT_EQ(s["status"], "completed");
@@ -66,11 +68,11 @@ TEST(ShockTrap, HoldsTheMach9BlastAtCoarseResolution) {
 }
 
 // Regular reflection of a Mach 2 shock from a 60 degree ramp (cases/trap/oblique_wedge.toml)
-// against two-shock theory: omega = 19.79 deg between the reflected shock and the ramp.
-// Measured over the same 12-36 mm from the ramp: 20.04 deg at dx 4e-3, 19.93 at 2e-3, 19.52
-// at 1e-3 (errors +0.25, +0.14, -0.27 deg: within the finder's scatter, no trend); the
-// pressure behind it -5.6, -4.6, -4.2 % from theory (docs/validation.md). The bounds are
-// twice the 4e-3 errors.
+// against two-shock theory: omega = 19.79 deg between the reflected shock and the ramp,
+// measured over 12-36 mm from the ramp. The angle's errors at dx 4e-3, 2e-3 and 1e-3 are
+// within the finder's scatter, with no trend. The bounds are twice the 4e-3 errors of the
+// angle and of the pressure behind it (item "Oblique reflection from a single ramp against
+// two-shock theory").
 TEST(ObliqueWedge, ReflectedShockAngleFollowsTwoShockTheory) {
   const auto s = test::run_case("cases/trap/oblique_wedge.toml", {"resolution.spacing=4e-3", "output.interval=0"});
   ASSERT_EQ(s["status"], "completed");
@@ -83,14 +85,13 @@ TEST(ObliqueWedge, ReflectedShockAngleFollowsTwoShockTheory) {
   EXPECT_EQ(s["obstacles"]["particles_inside_max"].get<long>(), 0);
 }
 
-// Air at rest around the trap (2 ms, about six sound crossings of the domain's height).
-// Measured at dx 4e-3 with the mirror surfaces: density 0.75 .. 1.62 at t = 0 (the lattice
-// cut by the slanted faces, and the two faces' images overlapping inside the wedges near
-// their bases), 0.69 at least over the run; the largest speed 266 m/s at 12 us, 84 .. 176
-// m/s at 0.5 .. 2 ms; mass-weighted rms speed 28.9 m/s and density spread 0.052 averaged
-// over 1 .. 2 ms ([stillness]; c0 = 374 m/s); energy drift 5.2 %; no particle inside after
-// a step, 0 put back (2 without the snapshots' step times). The bounds guard these numbers
-// against getting worse; that the noise is a discretisation error is the next test's.
+// Air at rest around the trap (2 ms, about six sound crossings of the domain's height), at dx
+// 4e-3 with the mirror surfaces. The density at t = 0 departs from the ambient where the
+// lattice is cut by the slanted faces and where the two faces' images overlap inside the
+// wedges near their bases. The bounds guard the measured smallest density, largest speed,
+// mass-weighted rms speed and density spread over 1 .. 2 ms ([stillness]), energy drift and
+// put-back count (item "Quiescent air around the trap", the 4e-3 row) against getting worse;
+// that the noise is a discretisation error is the next test's.
 TEST(QuiescentTrap, RunsAndItsNoiseStaysWhereItWasMeasured) {
   const auto s = test::run_case("cases/trap/quiescent_trap.toml", {});
   ASSERT_EQ(s["status"], "completed");
@@ -106,14 +107,9 @@ TEST(QuiescentTrap, RunsAndItsNoiseStaysWhereItWasMeasured) {
 }
 
 // The noise of air at rest around the trap is a discretisation error: it falls with the
-// spacing. Measured (late means over 1 .. 2 ms; docs/validation.md, "Obstacles"):
-//   dx      rms speed   density spread   energy drift   wall s (2 threads)
-//   8e-3    39.1 m/s    0.053            9.2 %          1.6
-//   4e-3    28.9 m/s    0.052            5.2 %          6.9
-//   2e-3    13.8 m/s    0.029            1.85 %         46
-//   1e-3    6.9 m/s     0.018            0.68 %         307 (ctest -L long)
-// The bounds and why: tests/support/quiescent_ratios.hpp. 8e-3 is left out: there a wedge's
-// base is five spacings wide, little more than one support. 2e-3 against 1e-3 is
+// spacing (late means over 1 .. 2 ms: the table of item "Quiescent air around the trap"). The
+// bounds and why: tests/support/quiescent_ratios.hpp. 8e-3 is left out: there a wedge's base
+// is five spacings wide, little more than one support. 2e-3 against 1e-3 is
 // tests/long/quiescent_trap_long_test.cpp.
 TEST(QuiescentTrap, NoiseFallsWithTheSpacing) {
   test::expect_quiescent_noise_halves("4e-3", "2e-3");
@@ -121,13 +117,12 @@ TEST(QuiescentTrap, NoiseFallsWithTheSpacing) {
 
 // The paper's skew-gradient walls (Eqs. 28-31) hold air at rest around the trap for 10 ms (31
 // sound crossings of the domain's height, 6.8 of its length), with the particles found inside
-// a wedge's tip during a step put back (boundaries/obstacle_put_back.hpp; without that up to
-// 7 sat inside the tips at once). Measured at dx 4e-3 as here (no snapshots; with one every
-// ms, which moves the step times, in brackets; docs/validation.md, "Obstacles"): mass-weighted
-// rms speed over 9 .. 10 ms 5.81 (6.27) m/s, density spread 0.0165 (0.0202), energy +0.020
-// (+0.159) %, 323 (211) put back and none inside after a step, largest speed 96 m/s. The
-// bounds are the larger of each pair with a quarter to spare (the energy's: twice), so that a
-// change that heats or stirs the air fails.
+// a wedge's tip during a step put back (boundaries/obstacle_put_back.hpp; without that some
+// sat inside the tips). Measured at dx 4e-3 as here (no snapshots) and with a snapshot every
+// ms, which moves the step times (item "Skew-gradient walls"): mass-weighted rms speed and
+// density spread over 9 .. 10 ms, energy drift, put-back count, largest speed. The bounds are
+// the larger of each pair with a quarter to spare (the energy's: twice), so that a change
+// that heats or stirs the air fails.
 TEST(QuiescentTrap, SkewGradientWallsHoldItAtRestForTenMilliseconds) {
   const auto s = test::run_case("cases/trap/quiescent_trap.toml",
                                 {"obstacles.treatment=skew_gradient", "scene.end_time=1e-2", "stillness.from=9e-3"});
@@ -142,12 +137,10 @@ TEST(QuiescentTrap, SkewGradientWallsHoldItAtRestForTenMilliseconds) {
   EXPECT_LT(s["extremes"]["max_speed"]["value"].get<double>(), 120.0);
 }
 
-// And its noise falls with the spacing: late means of the rms speed over 1 .. 2 ms 7.22 and
-// 5.08 m/s at 8e-3 and 4e-3 as here (ratio 0.70; 7.87, 5.05 and 3.22 m/s at 8e-3, 4e-3 and
-// 2e-3 with snapshots, ratios 0.64 and 0.64; 2.05 at 1e-3). The density spread falls slowly
-// and unevenly (0.0181, 0.0154 here; 0.0191, 0.0155, 0.0148, 0.0089 with snapshots): it sits
-// in the first two spacings from the wall particles (0.039 there at 2e-3, 0.004 beyond 16
-// mm), an error of the kernel sums next to the wall lattice, so it is bounded here, not
+// And its noise falls with the spacing: the late mean of the rms speed over 1 .. 2 ms at 4e-3
+// below 0.8 of the one at 8e-3 (item "Skew-gradient walls", with and without snapshots). The
+// density spread falls slowly and unevenly: it sits in the first two spacings from the wall
+// particles, an error of the kernel sums next to the wall lattice, so it is bounded here, not
 // asked to fall.
 TEST(QuiescentTrap, SkewGradientNoiseFallsWithTheSpacing) {
   auto rms = [](const char* dx) {

@@ -1,6 +1,6 @@
 // Long study (ctest label "long", not run by CI): the quiescent trap's noise keeps falling
 // from dx 2e-3 to 1e-3 (about 6 minutes on two cores). tests/integration/trap_test.cpp has
-// 4e-3 against 2e-3 and the measured table; the bounds here are the same.
+// 4e-3 against 2e-3; the bounds here are the same (tests/support/quiescent_ratios.hpp).
 #include <gtest/gtest.h>
 
 #include "support/quiescent_ratios.hpp"
@@ -8,8 +8,9 @@
 namespace bsph {
 namespace {
 
-// Measured (late means over 1 .. 2 ms): 2e-3: rms speed 13.8 m/s, density spread 0.029,
-// energy drift 1.85 % (46 s); 1e-3: 6.9 m/s, 0.018, 0.68 % (307 s). Ratios 0.50, 0.61, 0.37.
+// The late means over 1 .. 2 ms and the energy drift at 2e-3 and 1e-3, and their ratios:
+// Bounds: docs/validation.md, "Obstacles: geometry tool, mirror-image surfaces, skew-gradient walls (cases/trap/)",
+// item "Quiescent air around the trap".
 TEST(QuiescentTrapLong, NoiseKeepsFallingToOneMillimetre) {
   test::expect_quiescent_noise_halves("2e-3", "1e-3");
 }

@@ -128,7 +128,9 @@ TEST(Eos, PresetsReproduceThePapersNumbers) {
   EXPECT_NEAR(gamma, 1.44118, 5e-6);
   EXPECT_NEAR(b, 0.1 / 100.9, 1e-15);
   const NobleAbel foam(gamma, b);
-  // c^2 = gamma p / (rho (1 - b rho)) = 39.84 m/s at rest (physics-notes: ~40; measured 36).
+  // c^2 = gamma p / (rho (1 - b rho)) gives c = 39.84 m/s at rest (the liquid fraction read as a
+  // covolume, docs/decisions.md, "Aqueous foam: the liquid fraction as a covolume"; the paper
+  // quotes the measured 36 m/s).
   EXPECT_NEAR(foam.evaluate(100.9, foam.internal_energy(100.9, 1e5)).c, std::sqrt(gamma * 1e5 / (100.9 * 0.9)), 1e-9);
   // JWL: far from the charge an ideal gas with gamma = 1 + omega.
   const auto jwl = from_preset("jwl", "pentolite");

@@ -88,9 +88,9 @@ TEST(Conservation, PeriodicBox2DRoundOff) { check_round_off(run_box<2>(0.25, 0.8
 
 // What energy error remains is the integrator's. In smooth flow (no AV: its switch-on at
 // v_ij . x_ij = 0 is a kink the midpoint rule integrates at first order only) it must fall at
-// least at second order with dt. Measured with this box (noise 0.1, t = 0.5): relative
-// drift 8.2e-3, 2.1e-4, 2.0e-5, 2.8e-6 at cfl 0.4, 0.2, 0.1, 0.05, i.e. ratios 40, 10, 7;
-// with AV and AC on: 1.2e-4, 6.0e-6, 3.4e-7, 3.1e-7, 1.0e-7 down to cfl 0.025.
+// least at second order with dt: halving the CFL number must cut the drift more than fourfold.
+// Measured with this box (noise 0.1, t = 0.5), without and with AV and AC.
+// Bounds: docs/validation.md, "Conservation (tests/physics/conservation_test.cpp)".
 TEST(Conservation, EnergyDriftIsSecondOrderInTime) {
   const auto coarse = run_box<2>(0.2, 0.5, 0.1, 0.0), fine = run_box<2>(0.1, 0.5, 0.1, 0.0);
   const double e_coarse = std::abs(coarse.t1.energy() - coarse.t0.energy()) / coarse.t0.energy();

@@ -2,6 +2,7 @@
 // (Eqs. 13-15): their formulas in isolation, and their behaviour in a run: alpha rises at a
 // shock within a few steps and decays in a smooth sound wave, the limiter keeps it low in
 // pure shear; kappa rises at the shock and at the contact and decays in smooth flow.
+// Bounds: docs/validation.md, "Switches (tests/physics/switch_test.cpp)".
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -86,14 +87,14 @@ TEST(ViscositySwitch, RisesAtTheShockWithinAFewStepsAndStaysOffElsewhere) {
   test::Stepper<1> run(sod);
   run.step(5);
   auto& P = run.P();
-  // Measured: after 5 steps (t = 1.9e-3) alpha peaks at 1.70 at the discontinuity.
+  // After 5 steps alpha peaks at the discontinuity.
+  // Bounds: docs/validation.md, "Switches (tests/physics/switch_test.cpp)".
   const double early = max_in(P, P.alpha, -0.02, 0.02);
   RecordProperty("alpha_after_5_steps", std::to_string(early));
   EXPECT_GT(early, 1.0);
   EXPECT_LT(max_in(P, P.alpha, -0.5, -0.1), 1e-10);  // undisturbed gas: off up to round-off
   EXPECT_LT(max_in(P, P.alpha, 0.1, 0.5), 1e-10);
-  // Later the shock (at x ~ 1.75 t) carries the peak (measured 0.65); the rarefaction
-  // (expansion) does not.
+  // Later the shock (at x ~ 1.75 t) carries the peak; the rarefaction (expansion) does not.
   const double t = run.step(200);
   const double xs = 1.7522 * t;
   const double at_shock = max_in(P, P.alpha, xs - 0.02, xs + 0.01);
@@ -112,10 +113,11 @@ TEST(ConductivitySwitch, RisesAtShockAndContact) {
   const double far = std::max(max_in(P, P.kappa, -0.5, -1.18 * t - 0.05), max_in(P, P.kappa, xs + 0.05, 0.5));
   RecordProperty("kappa_shock", std::to_string(shock));
   RecordProperty("kappa_contact", std::to_string(contact));
-  // Measured at t = 0.04: see RecordProperty; undisturbed gas stays off up to round-off.
+  // Undisturbed gas stays off up to round-off. Measured at t = 0.04 (also in RecordProperty).
+  // Bounds: docs/validation.md, "Switches (tests/physics/switch_test.cpp)".
   EXPECT_GT(shock, 0.07);
   EXPECT_GT(contact, 0.1);
-  EXPECT_LT(far, 0.01 * shock);  // measured 3e-6
+  EXPECT_LT(far, 0.01 * shock);
 }
 
 // A small-amplitude sound wave in a periodic box: both switches, started at their maximum,
@@ -162,9 +164,9 @@ pressure = 1.0
 
 // Shear, v_x = 0.5 sin(2 pi y) (Mach 0.42) in a periodic box: on a lattice div v stays zero
 // to round-off and alpha with it; with a small velocity noise (0.01) the particles disorder
-// and div v fluctuates. The limiter must keep alpha low and lower than without it.
-// Measured over t = 1.18 (200 steps): lattice max 1e-4; noisy, limiter on: max 0.10, mean
-// 0.021; limiter off: mean 0.035.
+// and div v fluctuates. The limiter must keep alpha low and lower than without it. Measured
+// over 200 steps, on the lattice and with noise, limiter on and off.
+// Bounds: docs/validation.md, "Switches (tests/physics/switch_test.cpp)".
 double shear_alpha(bool limiter, double noise, double* mean) {
   const std::string shear = R"([scene]
 name = "shear"

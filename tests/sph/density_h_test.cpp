@@ -136,8 +136,9 @@ TEST(DensityH, UnperturbedLatticeGivesLatticeDensity) {
       solve<2>(L, 2.0, 2.0 * L.dx, 1e-10);
       for (std::size_t i = 0; i < L.P.n_real; ++i) worst = std::max(worst, std::abs(L.P.rho[i] - 1.0));
     }
-    // The kernel sum on a lattice is 1/V up to the kernel's lattice error (measured ~1e-4 or
-    // less for Wendland C6 at eta = 2), and h adapts so that n h^D = eta^D exactly.
+    // The kernel sum on a lattice is 1/V up to the kernel's lattice error (measured for
+    // Wendland C6 at eta = 2), and h adapts so that n h^D = eta^D exactly.
+    // Bounds: docs/validation.md, "Kernels, neighbour search, h solve (tests/sph/)".
     EXPECT_LT(worst, 1e-3) << D << "D";
   }
 }

@@ -32,8 +32,9 @@ inline QuiescentRatios quiescent_ratios(const std::string& coarse_dx, const std:
 
 // Halving the spacing must take the rms speed below 0.65 and the density spread below 0.75 of
 // their values (first order gives 0.5, no convergence 1; the margin covers the late means'
-// fluctuation) and the energy drift below 0.5 (at least first order). Measured: 0.48, 0.57,
-// 0.36 from 4e-3 to 2e-3 and 0.50, 0.61, 0.37 from 2e-3 to 1e-3 (docs/validation.md).
+// fluctuation) and the energy drift below 0.5 (at least first order). The measured ratios:
+// Bounds: docs/validation.md, "Obstacles: geometry tool, mirror-image surfaces, skew-gradient walls (cases/trap/)",
+// item "Quiescent air around the trap".
 inline void expect_quiescent_noise_halves(const std::string& coarse_dx, const std::string& fine_dx) {
   const QuiescentRatios r = quiescent_ratios(coarse_dx, fine_dx);
   EXPECT_LT(r.rms_speed, 0.65);
