@@ -32,5 +32,5 @@ if command -v xvfb-run > /dev/null && command -v pvbatch > /dev/null; then
 fi
 echo
 echo "Output of $scene is in $out/ (open $out/particles.pvd in ParaView, or run $out/state.py there;"
-echo "summary.json, wall_load.csv). Figures from runs: README, \"From a run to a figure\"."
+echo "summary.json, wall_load.csv). Figures from runs: docs/output.md, \"From a run to a figure\"."
 echo "Every row of Tables II and III: scripts/trap_tables.sh (about 10 minutes)."

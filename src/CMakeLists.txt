@@ -25,8 +25,8 @@ add_library(blastsph_core STATIC
 )
 # The force loop inlines every term of a pair (and Eigen's small products) into one body.
 # GCC limits how much a file may grow by inlining (40 % by default); a file of 27 loops
-# reaches that limit and leaves the larger terms as calls, costing ~8 % of a trap run's
-# instructions (docs/performance.md, "Build"), so these files may grow further.
+# reaches that limit and leaves the larger terms as calls (docs/performance.md, "Build"), so
+# these files may grow further.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(sim/pair_forces_cubic_spline_1d.cpp sim/pair_forces_cubic_spline_2d.cpp
                               sim/pair_forces_wendland_c6_1d.cpp sim/pair_forces_wendland_c6_2d.cpp

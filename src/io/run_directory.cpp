@@ -1,10 +1,10 @@
 #include "io/run_directory.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <fstream>
-#include <algorithm>
 #include <regex>
 
 #include <fmt/format.h>

@@ -50,10 +50,14 @@ void VtkSeriesWriter<D>::summarize(nlohmann::json& summary, std::vector<std::str
 
 namespace {
 
-// One store field as a point-data array, by its storage: doubles, vectors (three
-// components, unused ones 0, as ParaView wants them), material indices, ids.
-void add_values(vtkPointData* pd, const char* name, vtkIdType n, const std::vector<double>& src) {
-  vtkNew<vtkDoubleArray> a;
+// One store field as a point-data array, by its storage: doubles, material indices and ids
+// as arrays of their own type, vectors with three components (unused ones 0, as ParaView
+// wants them).
+template <class T>
+void add_values(vtkPointData* pd, const char* name, vtkIdType n, const std::vector<T>& src) {
+  using Array = std::conditional_t<std::is_same_v<T, double>, vtkDoubleArray,
+                                   std::conditional_t<std::is_same_v<T, std::int32_t>, vtkIntArray, vtkTypeInt64Array>>;
+  vtkNew<Array> a;
   a->SetName(name);
   a->SetNumberOfTuples(n);
   for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, src[static_cast<std::size_t>(i)]);
@@ -70,20 +74,6 @@ void add_values(vtkPointData* pd, const char* name, vtkIdType n, const std::arra
     for (std::size_t d = 0; d < D; ++d) v[d] = src[d][static_cast<std::size_t>(i)];
     a->SetTuple(i, v);
   }
-  pd->AddArray(a);
-}
-void add_values(vtkPointData* pd, const char* name, vtkIdType n, const std::vector<std::int32_t>& src) {
-  vtkNew<vtkIntArray> a;
-  a->SetName(name);
-  a->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, src[static_cast<std::size_t>(i)]);
-  pd->AddArray(a);
-}
-void add_values(vtkPointData* pd, const char* name, vtkIdType n, const std::vector<std::int64_t>& src) {
-  vtkNew<vtkTypeInt64Array> a;
-  a->SetName(name);
-  a->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, src[static_cast<std::size_t>(i)]);
   pd->AddArray(a);
 }
 void add_uniform(vtkPointData* pd, const char* name, vtkIdType n, double value) {

@@ -33,8 +33,6 @@ struct PairTermsConfig {
   double eps_psi = 0.1;
 };
 
-// Optionally, the part of each real particle's dv/dt that the measured wall's images give
-// (sph/pair_loop.hpp, PairSplit): set by the evaluator, read by diagnostics/wall_force_probe.hpp.
 template <int D, class K>
 class PairForces {
  public:
@@ -44,7 +42,8 @@ class PairForces {
   // alpha and kappa).
   virtual void prepare(const EvalContext& ctx, Particles<D>& P) = 0;
   virtual void complete(const EvalContext& ctx, Particles<D>& P) = 0;
-  // dv/dt, du/dt (and dm/dt) of the reals into f; dn/dt into P.dndt.
+  // dv/dt, du/dt (and dm/dt) of the reals into f; dn/dt into P.dndt; the measured wall's
+  // share into `split` (sph/pair_loop.hpp, PairSplit), when it has a mask.
   virtual void run(Particles<D>& P, const CellGrid<D>& grid, const PairCache& cache, const WideNeighbours& wide,
                    Derivatives<D>& f, const PairSplit& split, const NeighbourWeights& weights) const = 0;
   // The mass-exchanging term as boundaries see it (null without one).

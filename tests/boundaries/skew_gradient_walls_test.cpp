@@ -114,7 +114,7 @@ TEST(SkewGradientWalls, GradientAsPrintedMissesMostOfALinearField) {
 
 TEST(SkewGradientWalls, CorrectedGradientAndAverageAreExactForALinearField) {
   const double g = 1e6, p0 = 1e5;
-  for (const Vec<2> dir : {Vec<2>(1.0, 0.0), Vec<2>(0.0, 1.0), Vec<2>(0.6, -0.8)}) {
+  for (const Vec<2>& dir : {Vec<2>(1.0, 0.0), Vec<2>(0.0, 1.0), Vec<2>(0.6, -0.8)}) {
     const Bench b({p0, g * dir[0], g * dir[1], Vec<2>(0.0, 0.0)}, false, true, false);
     const Vec<2> grad = b.walls.gradient(b.walls.wall_of(particle(0)), 2);
     EXPECT_NEAR(grad[0], g * dir[0], 1e-9 * g);

@@ -21,7 +21,7 @@ def run(cmd, timeout=300):
     return r.stdout
 
 
-# pvbatch offscreen, as README tells users to run it (it retries a start whose X window failed).
+# pvbatch offscreen, as docs/output.md tells users to run it (it retries a start whose X window failed).
 PVBATCH = [os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "pvbatch.sh")]
 
 
