@@ -6,7 +6,8 @@
 // its share back. On a flat face this balances by symmetry (j trades the opposite amount with
 // i's image), as at the box's mirror walls; on a polygon it does not (nearest-point images,
 // images dropped beyond thin tips, the two faces of a wedge overlapping), and the foam + trap
-// runs lost ~12 % of their mass in 2 ms (docs/decisions.md, "Mass at obstacle images").
+// runs lost mass (docs/validation.md, "Obstacles: geometry tool, mirror-image surfaces,
+// skew-gradient walls").
 //
 // What: each real-image pair (i, k of j) is made antisymmetric. i keeps half of what the pair
 // sum gave it (phi into i, and what that brings along), and j receives -phi/2 from a partner

@@ -24,7 +24,8 @@
 // A right-running acoustic wave (dp = rho c dv) passes unchanged; a pressure that drifts
 // without a matching velocity is pulled back. Extrapolating p as well (zeroth order, as in
 // Lastiwka, Basa & Quinlan 2009's outflow zones) leaves the subsonic outflow without its
-// incoming condition: a steady stream then drifts (7 % in two transits, measured).
+// incoming condition: a steady stream then drifts (docs/validation.md, "Open boundaries and
+// the planar base case").
 #include <algorithm>
 #include <array>
 #include <cmath>

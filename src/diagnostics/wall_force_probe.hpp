@@ -12,15 +12,17 @@
 // Why this and not the pressure sampled at the wall: behind a reflected shock the few
 // particles next to a mirror wall carry a start-up error (the "wall heating" of reflected
 // shocks: density low, pressure several per cent high) that does not shrink with dx; a
-// kernel average at the wall sees it (the Mach 9.4 reflection gave p_wall 3.8 % above
-// Rankine-Hugoniot at every spacing), whereas the momentum exchange is what actually stops
+// kernel average at the wall sees it (the Mach 9.4 reflection's p_wall stayed above
+// Rankine-Hugoniot at every spacing: docs/validation.md, "Open boundaries and the planar base
+// case"), whereas the momentum exchange is what actually stops
 // the fluid, and in a state at rest it balances the bulk pressure. It is also exact in
 // time: I_w is the momentum the wall has taken from the fluid.
 //
 // The ambient's share p0 A is taken off with A the wall's area as the particles see it: the
 // same sum with the pressure term alone at unit pressure. So a uniform state at rest loads
 // the wall with exactly (p - p0) A; A differs from the face's length by the particles'
-// quadrature of the pressure integral (-2.5e-4 on a Wendland C6 lattice).
+// quadrature of the pressure integral (docs/validation.md, "Open boundaries and the planar
+// base case").
 namespace bsph {
 
 struct WallForceProbe {

@@ -4,7 +4,7 @@
 // alpha and kappa of every particle. Updating at the half step keeps the coefficients fixed
 // between a step's f^n (computed at the end of the previous step) and its f^(n+1/2): a jump
 // in alpha between the two would make the predictor-corrector lose energy in proportion to
-// the change of the AV force (measured: a Mach 9.4 reflection lost 1e-3 to 5e-3 of its energy
+// the change of the AV force (docs/validation.md, "Switches": what a Mach 9.4 reflection lost
 // when the update came at the full step).
 //
 // Gathered per particle i (over j within the support of h_i):
