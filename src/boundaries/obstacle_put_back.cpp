@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 namespace bsph {
@@ -61,16 +60,13 @@ std::size_t ObstaclePutBack::confine(Particles<2>& P, double time) {
 
 // Found inside at an evaluation (half steps included) and put back: a leak the step
 // observer alone could miss.
-void ObstaclePutBack::summarize(nlohmann::json& summary, std::vector<std::string>& report) const {
+// (The console line is the obstacle observer's, diagnostics/obstacle_penetration.hpp.)
+void ObstaclePutBack::summarize(nlohmann::json& summary, std::vector<std::string>&) const {
   auto& o = summary["obstacles"];
   o["bounced"] = bounced_;
   o["bounced_deepest_m"] = deepest_;
   if (bounced_ > 0)
     o["first_bounced"] = {{"particle_id", first_.id}, {"time", first_.time}, {"x", {first_.x[0], first_.x[1]}}, {"obstacle", first_.obstacle}};
-  // Slips at tips and corners that a holding surface survives, or a leak: docs/validation.md
-  // ("Obstacles") gives the counts of runs that hold and of one that does not.
-  report.push_back(fmt::format("  obstacles: {} particles found inside during a step and put back (deepest {:.2g} m)",
-                               bounced_, deepest_));
 }
 
 }  // namespace bsph

@@ -40,6 +40,10 @@ class ObstaclePenetration final : public RunObserver<D> {
     }
   }
 
+  // Its keys of summary.json "obstacles", and the console line with what the surfaces and
+  // the put-back wrote there (the boundaries summarize first, io/run_directory.cpp): slips at
+  // tips and corners that a holding surface survives, or a leak (docs/validation.md, "Obstacles:
+  // geometry tool, mirror-image surfaces, skew-gradient walls", has both kinds of run).
   void summarize(nlohmann::json& summary, std::vector<std::string>& report) const override {
     auto& o = summary["obstacles"];
     o["obstacles"] = g_.obstacles.size();
@@ -47,7 +51,11 @@ class ObstaclePenetration final : public RunObserver<D> {
     o["particles_inside_max"] = most;
     o["particle_steps_inside"] = particle_steps;
     if (seen) o["first_inside"] = {{"time", first_time}, {"particle_id", first_id}, {"x", {first_x[0], first_x[1]}}};
-    report.push_back(fmt::format("  obstacles: {} particles inside after a step at most", most));
+    if (o.contains("treatment") && o.contains("bounced"))
+      report.push_back(fmt::format("  obstacles ({}): {} particles found inside during a step and put back (deepest "
+                                   "{:.2g} m), {} inside after a step at most",
+                                   o["treatment"].get<std::string>(), o["bounced"].get<long>(),
+                                   o["bounced_deepest_m"].get<double>(), most));
   }
 
   bool seen = false;

@@ -101,14 +101,17 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
   }
   for (const auto& note : sim->notes) spdlog::info("{}", note);
 
-  // The run's own observers, then the diagnostics the scene asks for (io/diagnostics.cpp).
+  // The diagnostics the scene asks for (io/diagnostics.cpp), then the run's own observers.
   VtkSeriesWriter<D> writer(opt.out, scene.output.fields,
                             {{"alpha", scene.viscosity.alpha}, {"kappa", scene.conductivity.kappa}});
   ProgressReporter<D> progress(scene.info.end_time, opt.progress);
   RunRecorder<D> recorder;
   const auto diagnostics = make_diagnostics<D>({scene, *sim, obstacles});
-  std::vector<RunObserver<D>*> observers{&recorder, &writer, &progress};
+  std::vector<RunObserver<D>*> observers;
   for (const auto& d : diagnostics) observers.push_back(d.get());
+  observers.push_back(&recorder);
+  observers.push_back(&writer);
+  observers.push_back(&progress);
   Driver<D> driver(sim->driver, sim->particles, *sim->evaluator);
   for (auto* o : observers) driver.add_observer(o);
 
@@ -139,7 +142,8 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
   summary["particle_updates_per_s"] = wall > 0 ? static_cast<double>(info.particle_updates) / wall : 0.0;
   summary["peak_memory_mib"] = peak_rss_mib();
   // Each piece writes its own part, also after a failure (the histories up to it are kept).
-  // The boundaries first: the conservation report balances what crossed the open faces.
+  // The boundaries first: the conservation report balances what crossed the open faces, the
+  // obstacles' line reports what the surfaces put back.
   std::vector<std::string> observed, bounded;
   for (const auto& b : sim->boundaries) b->summarize(summary, bounded);
   for (const auto* o : observers) {
