@@ -61,10 +61,13 @@ class GaugeRecorder final : public RunObserver<D> {
     return out;
   }
 
-  void summarize(nlohmann::json& summary, std::vector<std::string>&) const override { summary["gauges"] = this->summary(); }
+  void summarize(nlohmann::json& summary, std::vector<std::string>&) const override { summary["gauges"] = table(); }
   std::vector<OutputFile> files() const override { return {{"gauges.csv", csv()}}; }
 
-  nlohmann::json summary() const {
+
+
+ private:
+  nlohmann::json table() const {
     nlohmann::json j = nlohmann::json::object();
     for (std::size_t g = 0; g < gauges_.size(); ++g) {
       const auto& p = p_[g];
@@ -94,10 +97,7 @@ class GaugeRecorder final : public RunObserver<D> {
       j[gauges_[g].name] = e;
     }
     return j;
-  }
-
- private:
-  void sample(const Particles<D>& P, double t) {
+  }  void sample(const Particles<D>& P, double t) {
     times_.push_back(t);
     for (std::size_t g = 0; g < gauges_.size(); ++g)
       p_[g].push_back(interpolate_at<D>(kernel_, P, P.p, points_[g]));

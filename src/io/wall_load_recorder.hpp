@@ -44,10 +44,13 @@ class WallLoadRecorder final : public RunObserver<D> {
     return out;
   }
 
-  void summarize(nlohmann::json& summary, std::vector<std::string>&) const override { summary["wall_load"] = this->summary(); }
+  void summarize(nlohmann::json& summary, std::vector<std::string>&) const override { summary["wall_load"] = table(); }
   std::vector<OutputFile> files() const override { return {{"wall_load.csv", csv()}}; }
 
-  nlohmann::json summary() const {
+
+
+ private:
+  nlohmann::json table() const {
     nlohmann::json j{{"p0_Pa", p0_}, {"length_m", length_ * scale_},
                     {"method", "momentum exchanged with the wall's mirror images (pressure and viscosity pair forces)"}};
     if (t_.empty()) return j;
@@ -82,10 +85,7 @@ class WallLoadRecorder final : public RunObserver<D> {
       }
     j["arrival_threshold"] = "f_w = 0.1 f_max";
     return j;
-  }
-
- private:
-  double force(const WallForceProbe::Load& load) const { return scale_ * load.above(p0_); }
+  }  double force(const WallForceProbe::Load& load) const { return scale_ * load.above(p0_); }
 
   void sample(double t) {
     const double f = force(probe_.at_full);

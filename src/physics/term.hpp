@@ -23,7 +23,6 @@
 
 #include "sph/eval_context.hpp"
 #include "sph/pair_data.hpp"
-#include "sph/pair_loop.hpp"
 #include "sph/particles.hpp"
 
 namespace bsph {

@@ -11,7 +11,7 @@
 #include <fmt/format.h>
 
 #include "sph/cell_grid.hpp"
-#include "sph/pair_loop.hpp"
+#include "sph/pair_data.hpp"
 #include "sph/wide_neighbours.hpp"
 
 namespace bsph {

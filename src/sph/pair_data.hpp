@@ -107,6 +107,15 @@ struct PairSplit {
   double* unit_p_a = nullptr;  // per real particle
 };
 
+// Whether a term changes particle masses (then the loop stores dm/dt).
+template <class T>
+constexpr bool exchanges_mass() {
+  if constexpr (requires { T::exchanges_mass; })
+    return T::exchanges_mass;
+  else
+    return false;
+}
+
 template <int D>
 FieldView<D> field_view(const Particles<D>& P, const PairCache& cache, const std::uint8_t* no_mass = nullptr) {
   auto opt = [](const std::vector<double>& f) { return f.empty() ? nullptr : f.data(); };

@@ -24,15 +24,6 @@ namespace bsph {
 template <class T>
 concept TermWithLocal = requires { typename T::Local; };
 
-// Whether any term of a loop changes particle masses (then the loop stores dm/dt).
-template <class T>
-constexpr bool exchanges_mass() {
-  if constexpr (requires { T::exchanges_mass; })
-    return T::exchanges_mass;
-  else
-    return false;
-}
-
 namespace detail {
 template <class T>
 struct LocalOf {
