@@ -77,7 +77,8 @@ std::string resolved_scene_toml(const Scene& s) {
                                   {"density_change", s.time.density_change},
                                   {"dt_collapse", s.time.dt_collapse},
                                   {"dt_max", s.time.dt_max},
-                                  {"max_steps", static_cast<std::int64_t>(s.time.max_steps)}});
+                                  {"max_steps", static_cast<std::int64_t>(s.time.max_steps)},
+                                  {"integrator", s.time.leapfrog ? "leapfrog" : "predictor_corrector"}});
   root.insert("numerics", toml::table{{"reorder_interval", s.numerics.reorder_interval},
                                       {"search_skin", s.numerics.search_skin}});
   toml::array mats;

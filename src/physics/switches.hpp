@@ -54,7 +54,7 @@ struct Switches {
   };
 
   void prepare(const EvalContext& ctx, Particles<D>& P) {
-    active = ctx.first || ctx.stage == Stage::Half;
+    active = ctx.first || ctx.stage != Stage::Full;  // a leapfrog step's one evaluation gathers too
     if (!active) return;
     dt = ctx.first ? 0.0 : ctx.time - last_time;
     last_time = ctx.time;

@@ -1,10 +1,12 @@
 #pragma once
-// The time loop: choose dt, advance with the predictor-corrector, check the state, and tell
-// the observers. Output times and the end time are hit exactly by shortening the step.
+// The time loop: choose dt, advance with the scene's integrator (the paper's
+// predictor-corrector or the leapfrog), check the state, and tell the observers. Output
+// times and the end time are hit exactly by shortening the step.
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <variant>
 #include <vector>
 
 #include <fmt/format.h>
@@ -24,6 +26,7 @@ struct DriverConfig {
   long max_steps = 100000000;
   double dt_collapse = 1e-5;  // fraction of the first step's dt below which the run stops
   TimestepParams timestep;
+  bool leapfrog = false;  // kick-drift-kick (sph/leapfrog.hpp) instead of Eqs. (32)-(34)
 };
 
 class UnstableRun : public std::runtime_error {
@@ -35,7 +38,9 @@ class UnstableRun : public std::runtime_error {
 template <int D>
 class Driver {
  public:
-  Driver(DriverConfig cfg, Particles<D>& P, Evaluator<D>& eval) : cfg_(cfg), P_(P), eval_(eval) {}
+  Driver(DriverConfig cfg, Particles<D>& P, Evaluator<D>& eval) : cfg_(cfg), P_(P), eval_(eval) {
+    if (cfg_.leapfrog) integrator_.template emplace<Leapfrog<D>>();
+  }
 
   void add_observer(RunObserver<D>* o) { observers_.push_back(o); }
   const StepInfo& info() const { return info_; }
@@ -69,10 +74,14 @@ class Driver {
                                    ch.dt, cfg_.dt_collapse, dt_first_, dt_limit_names[static_cast<int>(ch.limit)]),
                        {}});
       double dt = std::min({ch.dt, next_out - info_.time, end - info_.time});
-      step_once(eval_, integrator_, P_, f_, info_.time, dt, [&](EvalReport&& report) {
-        last_ = std::move(report);
-        check(last_.fault);
-      });
+      std::visit(
+          [&](auto& integrator) {
+            step_once(eval_, integrator, P_, f_, info_.time, dt, [&](EvalReport&& report) {
+              last_ = std::move(report);
+              check(last_.fault);
+            });
+          },
+          integrator_);
       info_.time = (next_out - info_.time <= dt) ? next_out : info_.time + dt;
       ++info_.step;
       info_.dt = dt;
@@ -105,7 +114,7 @@ class Driver {
   Particles<D>& P_;
   Evaluator<D>& eval_;
   Derivatives<D> f_;
-  PredictorCorrector<D> integrator_;
+  std::variant<PredictorCorrector<D>, Leapfrog<D>> integrator_;
   EvalReport last_;
   StepInfo info_;
   double dt_first_ = 0.0;

@@ -101,9 +101,33 @@ class EvaluatorOf final : public Evaluator<D> {
     forces_->run(P, grid_, cache_, wide_, f, split, weights);
     const ForceStage<D> stage{grid_, cache_, ghosts_, forces_->trades()};
     for (auto* b : boundaries_) b->after_forces(P, f, stage);
-    if (auto* w = wall_probe_) (ctx.stage == Stage::Half ? w->at_half : w->at_full) = w->load(P.m, wall_a_, wall_unit_, P.n_real);
+    if (auto* w = wall_probe_) {
+      const auto load = w->load(P.m, wall_a_, wall_unit_, P.n_real);
+      if (ctx.stage == Stage::Single && !ctx.first) {
+        // A leapfrog step has no half-step evaluation: the impulse over the step takes the
+        // mean of its two ends (the trapezoidal rule, second order like the midpoint one).
+        w->at_half = {0.5 * (w->at_full.force + load.force), 0.5 * (w->at_full.area + load.area)};
+        w->at_full = load;
+      } else {
+        (ctx.stage == Stage::Half ? w->at_half : w->at_full) = load;
+      }
+    }
     forces_->complete(ctx, P);
     return rep;
+  }
+
+  void reorder_between_steps(Particles<D>& P, Derivatives<D>& f) override {
+    if (cfg_.reorder_interval <= 0 || ++full_evaluations_ % cfg_.reorder_interval != 0) return;
+    if (!reorder(P)) return;
+    auto gather = [&](std::vector<double>& v) {
+      if (v.empty()) return;
+      scratch_.resize(order_.size());
+      for (std::size_t k = 0; k < order_.size(); ++k) scratch_[k] = v[order_[k]];
+      v.swap(scratch_);
+    };
+    for (auto& a : f.a) gather(a);
+    gather(f.dudt);
+    gather(f.dmdt);
   }
 
  private:
@@ -170,14 +194,16 @@ class EvaluatorOf final : public Evaluator<D> {
   }
 
   // Re-sorts the real particles in the cell order of the last grid, so that neighbours sit
-  // close in memory. Ghost entries of the order are skipped; they are rebuilt next.
-  void reorder(Particles<D>& P) {
-    if (grid_.order().empty()) return;
+  // close in memory (false: not done). Ghost entries of the order are skipped; they are
+  // rebuilt next.
+  bool reorder(Particles<D>& P) {
+    if (grid_.order().empty()) return false;
     order_.clear();
     for (std::uint32_t k : grid_.order())
       if (k < P.n_real) order_.push_back(k);
-    if (order_.size() != P.n_real) return;  // grid is stale (particle count changed)
+    if (order_.size() != P.n_real) return false;  // grid is stale (particle count changed)
     P.permute_real(order_);
+    return true;
   }
 
   EvaluatorConfig cfg_;
@@ -192,6 +218,7 @@ class EvaluatorOf final : public Evaluator<D> {
   PairCache cache_;
   WideNeighbours wide_;
   std::vector<std::uint32_t> order_;
+  std::vector<double> scratch_;
   std::vector<std::uint8_t> wall_mask_;  // with a measured wall only
   std::vector<double> wall_a_, wall_unit_;
   mutable std::vector<std::uint8_t> bad_;

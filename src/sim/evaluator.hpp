@@ -26,6 +26,10 @@ class Evaluator {
   // the last evaluation) predicts h; ctx.may_reorder allows re-sorting the particles by cell
   // (only when no integrator state is live); switches update at half steps.
   virtual EvalReport evaluate(Particles<D>& P, Derivatives<D>& f, const EvalContext& ctx) = 0;
+  // Between two steps of an integrator whose evaluations may not re-sort (the leapfrog):
+  // re-sorts the particles by the last evaluation's cells every reorder_interval calls, and
+  // f (the derivatives at this state) with them.
+  virtual void reorder_between_steps(Particles<D>& P, Derivatives<D>& f) = 0;
 };
 
 struct EvaluatorConfig {

@@ -66,6 +66,7 @@ struct TimeSpec {
   double dt_collapse = 1e-5;  // a dt below this fraction of the first step's stops the run
   double dt_max = std::numeric_limits<double>::infinity();
   long max_steps = 100000000;
+  bool leapfrog = false;  // integrator = "leapfrog" (sph/leapfrog.hpp); else the paper's Eqs. (32)-(34)
 };
 
 struct NumericsSpec {

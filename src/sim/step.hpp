@@ -1,11 +1,14 @@
 #pragma once
-// One step of the predictor-corrector (Eqs. 32-34) as the driver, the tests and the benchmark
-// all take it: both evaluations, each told its stage, the time of the state it evaluates and
-// the time since the previous one. The evaluation at the full step may re-sort the particles
-// (no integrator state is live then).
+// One step of the predictor-corrector (Eqs. 32-34) or of the leapfrog as the driver, the tests
+// and the benchmark all take it: each evaluation told its stage, the time of the state it
+// evaluates and the time since the previous one. The predictor-corrector's evaluation at the
+// full step may re-sort the particles (no integrator state is live then); the leapfrog's
+// single evaluation may not (its last kick follows), so its re-sorting comes before the
+// step, with the derivatives carried along.
 #include <utility>
 
 #include "sim/evaluator.hpp"
+#include "sph/leapfrog.hpp"
 #include "sph/predictor_corrector.hpp"
 
 namespace bsph {
@@ -29,6 +32,16 @@ void step_once(Evaluator<D>& eval, PredictorCorrector<D>& integrator, Particles<
                                             .time = t + (stage == Stage::Full ? dt : 0.5 * dt),
                                             .may_reorder = stage == Stage::Full,
                                             .first = false}));
+  });
+}
+
+template <int D, class OnEvaluation>
+void step_once(Evaluator<D>& eval, Leapfrog<D>& integrator, Particles<D>& P, Derivatives<D>& f, double t, double dt,
+               OnEvaluation&& on_evaluation) {
+  eval.reorder_between_steps(P, f);
+  integrator.step(P, f, dt, [&](Stage stage, double elapsed) {
+    on_evaluation(eval.evaluate(
+        P, f, EvalContext{.stage = stage, .elapsed = elapsed, .time = t + dt, .may_reorder = false, .first = false}));
   });
 }
 

@@ -24,7 +24,9 @@ struct Derivatives {
   }
 };
 
-enum class Stage { Half, Full };
+// Which evaluation of a step: the predictor-corrector's half and full steps, or the single
+// evaluation of a leapfrog step (sph/leapfrog.hpp).
+enum class Stage { Half, Full, Single };
 
 template <int D>
 class PredictorCorrector {

@@ -16,9 +16,13 @@ struct L1 {
   double density, velocity, pressure, internal_energy;
 };
 
+// Each test with both integrators (time.integrator): the leapfrog against the same bounds.
+class Sod : public testing::TestWithParam<std::string> {};
+
 L1 run_sod(const std::string& scene_file, double spacing, nlohmann::json* summary_out = nullptr) {
   test::TempDir dir("sod");
-  const Scene scene = parse_scene_file(test::source_path(scene_file), {"resolution.spacing=" + std::to_string(spacing)});
+  const Scene scene = parse_scene_file(test::source_path(scene_file), {"resolution.spacing=" + std::to_string(spacing),
+                                                                       "time.integrator=\"" + Sod::GetParam() + "\""});
   RunOptions opt{dir / "run", 0, false, false};
   const auto s = run_scene(scene, opt);
   if (summary_out) *summary_out = s;
@@ -44,7 +48,7 @@ void expect_converging(const L1& coarse, const L1& fine) {
   EXPECT_LT(fine.internal_energy, 0.75 * coarse.internal_energy);
 }
 
-TEST(Sod, OneDimensionalAgainstExactSolution) {
+TEST_P(Sod, OneDimensionalAgainstExactSolution) {
   nlohmann::json s;
   const L1 coarse = run_sod("cases/sod_1d.toml", 0.005);
   const L1 fine = run_sod("cases/sod_1d.toml", 0.0025, &s);
@@ -59,7 +63,7 @@ TEST(Sod, OneDimensionalAgainstExactSolution) {
   EXPECT_EQ(s["conservation"]["mass"]["relative_drift"].get<double>(), 0.0);
 }
 
-TEST(Sod, TwoDimensionalTubeAgainstExactSolution) {
+TEST_P(Sod, TwoDimensionalTubeAgainstExactSolution) {
   nlohmann::json s;
   const L1 coarse = run_sod("cases/sod_2d.toml", 0.01);
   const L1 fine = run_sod("cases/sod_2d.toml", 0.005, &s);
@@ -70,6 +74,8 @@ TEST(Sod, TwoDimensionalTubeAgainstExactSolution) {
   expect_converging(coarse, fine);
   EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), 1e-4);
 }
+
+INSTANTIATE_TEST_SUITE_P(Integrators, Sod, testing::Values("predictor_corrector", "leapfrog"));
 
 }  // namespace
 }  // namespace bsph

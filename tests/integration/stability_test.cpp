@@ -2,7 +2,8 @@
 // convergence study (bench/stability_convergence.sh): the run completes, density, internal
 // energy and pressure stay non-negative throughout, the L1 errors and the problem's measures
 // (shock positions, reflected state, plateaus) stay within the measured values + 10 %, and
-// the energy drift within twice the measured drift.
+// the energy drift within twice the measured drift. Each case with both integrators: the
+// leapfrog against the same accuracy bounds, its energy drift against twice its own.
 // Bounds: docs/validation.md, "The stability suite (cases/stability/)" (the first row of each
 // case, and the table of its measures), and for water_air_tube (its mm_on 0.0025 row):
 // docs/validation.md, "Material interfaces (cases/materials/, cases/stability/water_air_tube.toml)".
@@ -10,6 +11,7 @@
 
 #include <cmath>
 #include <map>
+#include <ostream>
 #include <string>
 
 #include "io/run_directory.hpp"
@@ -29,13 +31,25 @@ struct Case {
                               // gas admits tension, p > -p_inf)
 };
 
-class Stability : public testing::TestWithParam<Case> {};
+// Twice the leapfrog's measured drift at the same resolution: docs/validation.md,
+// "Integrators: predictor-corrector and leapfrog".
+const std::map<std::string, double> leapfrog_energy_drift = {
+    {"toro_1", 4.3e-05}, {"toro_2", 2.9e-04},   {"toro_3", 7.7e-06},           {"toro_4", 7.0e-06},
+    {"toro_5", 1.7e-04}, {"leblanc", 8.9e-05}, {"mach9_reflection", 1.1e-04}, {"noh_2d", 2.2e-03},
+    {"water_air_tube", 1.5e-04}, {"sedov_2d", 3.4e-03}};
+
+// What ctest's test list shows of a case: its name.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+class Stability : public testing::TestWithParam<std::tuple<Case, std::string>> {};
 
 TEST_P(Stability, CompletesPositiveAndAccurate) {
-  const Case& c = GetParam();
+  const Case& c = std::get<0>(GetParam());
+  const std::string& integrator = std::get<1>(GetParam());
   test::TempDir dir("stability");
   const Scene scene = parse_scene_file(test::source_path("cases/stability/" + c.name + ".toml"),
-                                       {"resolution.spacing=" + std::to_string(c.spacing), "output.interval=0"});
+                                       {"resolution.spacing=" + std::to_string(c.spacing), "output.interval=0",
+                                        "time.integrator=\"" + integrator + "\""});
   const auto s = run_scene(scene, {dir / "run", 0, false, false});
   ASSERT_EQ(s["status"], "completed");
   const auto& pos = s["positivity"];
@@ -52,12 +66,14 @@ TEST_P(Stability, CompletesPositiveAndAccurate) {
     RecordProperty(k, std::to_string(v));
     EXPECT_LT(std::abs(v), bound) << k;
   }
-  EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), c.energy_drift);
+  const double drift = integrator == "leapfrog" ? leapfrog_energy_drift.at(c.name) : c.energy_drift;
+  RecordProperty("energy_drift", std::to_string(s["conservation"]["energy"]["relative_drift"].get<double>()));
+  EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), drift);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, Stability,
-    testing::Values(
+    testing::Combine(testing::Values(
         Case{"toro_1", 0.005, {{"density", 0.0106}, {"velocity", 0.0132}, {"pressure", 0.0122}, {"internal_energy", 0.0238}}, {{"right_shock_x_error", 0.00233}}, 2.1e-06},
         Case{"toro_2", 0.005, {{"density", 0.0154}, {"velocity", 0.0152}, {"pressure", 0.00606}, {"internal_energy", 0.022}}, {}, 0.00058},
         Case{"toro_3", 0.005, {{"density", 0.052}, {"velocity", 0.303}, {"pressure", 10.6}, {"internal_energy", 29.3}}, {{"right_shock_x_error", 0.000995}}, 1.6e-05},
@@ -72,7 +88,10 @@ INSTANTIATE_TEST_SUITE_P(
         // water goes into tension at start-up, which a stiffened gas admits (p > -p_inf).
         Case{"water_air_tube", 0.0025, {{"density", 3.57}, {"velocity", 55.5}, {"pressure", 8.0e+06}, {"internal_energy", 1.41e+05}}, {}, 2.6e-05, -4.8e+08},
         Case{"sedov_2d", 0.02, {{"density", 0.201}, {"velocity", 0.0955}, {"pressure", 0.0889}}, {{"peak_density_relative_error", 0.406}, {"shock_radius_error", 0.0271}}, 0.0077}),
-    [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+                     testing::Values("predictor_corrector", "leapfrog")),
+    [](const testing::TestParamInfo<std::tuple<Case, std::string>>& info) {
+      return std::get<0>(info.param).name + (std::get<1>(info.param) == "leapfrog" ? "_leapfrog" : "");
+    });
 
 }  // namespace
 }  // namespace bsph

@@ -3,7 +3,8 @@
 //  - dE/dt = sum m (v.a + du/dt) = 0 to round-off at every evaluation (the semi-discrete
 //    scheme conserves energy exactly);
 //  - the total-energy drift that remains comes from the time integrator only, so it falls
-//    at second order with dt (midpoint rule, Eqs. 32-34).
+//    at second order with dt (midpoint rule, Eqs. 32-34; the leapfrog is second order too).
+// Each with both integrators (time.integrator).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,13 +16,13 @@
 namespace bsph {
 namespace {
 
-std::string box_scene(int dim, double cfl, double end_time, double noise, double alpha) {
+std::string box_scene(int dim, double cfl, double end_time, double noise, double alpha, const std::string& integrator) {
   const std::string lo = dim == 1 ? "[0.0]" : "[0.0, 0.0]", hi = dim == 1 ? "[1.0]" : "[1.0, 0.5]";
   const std::string bnd = dim == 1 ? R"({ x = "periodic" })" : R"({ x = "periodic", y = "periodic" })";
   return "[scene]\nname = \"box\"\ndimension = " + std::to_string(dim) + "\nend_time = " + std::to_string(end_time) +
          "\n[domain]\nmin = " + lo + "\nmax = " + hi + "\nboundary = " + bnd +
          "\n[resolution]\nspacing = " + (dim == 1 ? "0.005" : "0.02") +
-         "\n[time]\ncfl = " + std::to_string(cfl) + "\n[viscosity]\nalpha = " + std::to_string(alpha) +
+         "\n[time]\ncfl = " + std::to_string(cfl) + "\nintegrator = \"" + integrator + "\"\n[viscosity]\nalpha = " + std::to_string(alpha) +
          "\n[conductivity]\nkappa = " + std::to_string(alpha) +
          "\n[[material]]\nname = \"gas\"\neos = \"ideal_gas\"\ngamma = 1.4\n"
          "[[region]]\nmaterial = \"gas\"\nbox = { min = " + lo + ", max = " + hi +
@@ -58,8 +59,8 @@ struct BoxRun {
 };
 
 template <int D>
-BoxRun<D> run_box(double cfl, double end_time, double noise = 0.4, double alpha = 1.0) {
-  const Scene scene = parse_scene_text(box_scene(D, cfl, end_time, noise, alpha), "box.toml");
+BoxRun<D> run_box(const std::string& integrator, double cfl, double end_time, double noise = 0.4, double alpha = 1.0) {
+  const Scene scene = parse_scene_text(box_scene(D, cfl, end_time, noise, alpha, integrator), "box.toml");
   auto sim = assemble<D>(scene);
   Driver<D> drv(sim->driver, sim->particles, *sim->evaluator);
   EnergyRateProbe<D> probe(drv);
@@ -73,32 +74,44 @@ BoxRun<D> run_box(double cfl, double end_time, double noise = 0.4, double alpha 
   return r;
 }
 
+// The energy-rate identity holds at the state an evaluation saw: the predictor-corrector's
+// full-step evaluation is at the state after the step, the leapfrog's at the predicted v and
+// u its last kick moves away from, so only the first is checked after each step (the pair
+// terms are the same for both).
 template <int D>
-void check_round_off(const BoxRun<D>& r) {
+void check_round_off(const BoxRun<D>& r, bool rate_at_step_end) {
   EXPECT_GT(r.steps, 100);
   EXPECT_EQ(r.t0.mass, r.t1.mass);
   // Momentum: compare with the sum of |m v|, the scale at which round-off accumulates.
   const double pscale = std::sqrt(2.0 * r.t0.mass * r.t0.kinetic);
   for (int d = 0; d < D; ++d) EXPECT_LT(std::abs(r.t1.momentum[d] - r.t0.momentum[d]), 1e-13 * pscale) << "axis " << d;
-  EXPECT_LT(r.worst_rate, 1e-12);
+  if (rate_at_step_end) EXPECT_LT(r.worst_rate, 1e-12);
 }
 
-TEST(Conservation, PeriodicBox1DRoundOff) { check_round_off(run_box<1>(0.25, 0.3)); }
-TEST(Conservation, PeriodicBox2DRoundOff) { check_round_off(run_box<2>(0.25, 0.8)); }
+class Conservation : public testing::TestWithParam<std::string> {};
+
+TEST_P(Conservation, PeriodicBox1DRoundOff) {
+  check_round_off(run_box<1>(GetParam(), 0.25, 0.3), GetParam() == "predictor_corrector");
+}
+TEST_P(Conservation, PeriodicBox2DRoundOff) {
+  check_round_off(run_box<2>(GetParam(), 0.25, 0.8), GetParam() == "predictor_corrector");
+}
 
 // What energy error remains is the integrator's. In smooth flow (no AV: its switch-on at
 // v_ij . x_ij = 0 is a kink the midpoint rule integrates at first order only) it must fall at
 // least at second order with dt: halving the CFL number must cut the drift more than fourfold.
 // Measured with this box (noise 0.1, t = 0.5), without and with AV and AC.
 // Bounds: docs/validation.md, "Conservation (tests/physics/conservation_test.cpp)".
-TEST(Conservation, EnergyDriftIsSecondOrderInTime) {
-  const auto coarse = run_box<2>(0.2, 0.5, 0.1, 0.0), fine = run_box<2>(0.1, 0.5, 0.1, 0.0);
+TEST_P(Conservation, EnergyDriftIsSecondOrderInTime) {
+  const auto coarse = run_box<2>(GetParam(), 0.2, 0.5, 0.1, 0.0), fine = run_box<2>(GetParam(), 0.1, 0.5, 0.1, 0.0);
   const double e_coarse = std::abs(coarse.t1.energy() - coarse.t0.energy()) / coarse.t0.energy();
   const double e_fine = std::abs(fine.t1.energy() - fine.t0.energy()) / fine.t0.energy();
   RecordProperty("drift_cfl_0_2", std::to_string(e_coarse));
   RecordProperty("drift_cfl_0_1", std::to_string(e_fine));
   EXPECT_GT(e_coarse / e_fine, 4.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Integrators, Conservation, testing::Values("predictor_corrector", "leapfrog"));
 
 }  // namespace
 }  // namespace bsph

@@ -72,8 +72,12 @@ double exchanged_mass_rate(const Derivatives<D>& f, std::size_t n) {
   return s;
 }
 
-TEST(Multimass, ClosedBoxConservesMassMomentumEnergyToRoundOff) {
-  test::Stepper<2> st(two_material_box("[0.0, 0.0]", "conservative"));
+// With either integrator: the leapfrog kicks m, m v and m u with the rates of the state each
+// evaluation saw, as the predictor-corrector advances them.
+class MultimassIntegrator : public testing::TestWithParam<std::string> {};
+
+TEST_P(MultimassIntegrator, ClosedBoxConservesMassMomentumEnergyToRoundOff) {
+  test::Stepper<2> st(two_material_box("[0.0, 0.0]", "conservative"), {"time.integrator=\"" + GetParam() + "\""});
   auto& P = st.P();
   const Totals<2> t0 = totals(P);
   ASSERT_FALSE(st.derivatives().dmdt.empty()) << "the correction must be assembled for unequal masses";
@@ -102,10 +106,13 @@ TEST(Multimass, ClosedBoxConservesMassMomentumEnergyToRoundOff) {
   double pscale = 0.0;
   for (std::size_t i = 0; i < P.n_real; ++i) pscale += P.m[i] * std::hypot(P.v[0][i], P.v[1][i]);
   for (int d = 0; d < 2; ++d) EXPECT_LT(std::abs(t1.momentum[d] - t0.momentum[d]), 1e-13 * pscale) << "axis " << d;
-  EXPECT_LT(worst_rate, 1e-12);
+  // At the state each evaluation saw (conservation_test.cpp says why only there).
+  if (GetParam() == "predictor_corrector") EXPECT_LT(worst_rate, 1e-12);
   RecordProperty("worst_energy_rate", fmt::format("{:.3e}", worst_rate));
   RecordProperty("mass_drift", fmt::format("{:.3e}", std::abs(t1.mass - t0.mass) / t0.mass));
 }
+
+INSTANTIATE_TEST_SUITE_P(Integrators, MultimassIntegrator, testing::Values("predictor_corrector", "leapfrog"));
 
 // Rates at the same state seen from a frame moving at (3, -2): velocities shift, accelerations,
 // du/dt and dm/dt must not.

@@ -101,5 +101,34 @@ TEST(Kernel, LatticeSumsApproachIntegralsIn2D) {
   EXPECT_NEAR(mxy, 0.0, 1e-12);
 }
 
+// ...but not on a lattice stretched along x (what a 1D rarefaction does to a lattice start)
+// at few neighbours: h follows the volume isotropically, so along x the support holds ever
+// fewer columns. At eta 1.53 and the Sod left star state's stretch of 2.35 the pressure
+// gradient sum is two thirds of the identity and the density 5 % high; at eta 2 it is 3.4 %
+// and 0.45 % (docs/decisions.md, "Lattice start and few neighbours").
+void stretched_lattice_sums(double eta, double stretch, double& mxx, double& sum) {
+  using KE = KernelEval<WendlandC6<2>, 2>;
+  const double V = stretch, h = eta * std::sqrt(V);
+  mxx = sum = 0.0;
+  for (int i = -12; i <= 12; ++i)
+    for (int j = -12; j <= 12; ++j) {
+      const double x = i * stretch, y = j, r = std::hypot(x, y);
+      sum += KE::w(r, h) * V;
+      mxx += x * (-KE::grad_factor(r, h) * x) * V;
+    }
+}
+
+TEST(Kernel, StretchedLatticeSumsAreBiasedAtFewNeighbours) {
+  double mxx, sum;
+  stretched_lattice_sums(1.53, 1.0, mxx, sum);
+  EXPECT_NEAR(mxx, 1.0, 1e-2);  // unstretched: fine at eta 1.53 too
+  stretched_lattice_sums(1.53, 2.35, mxx, sum);
+  EXPECT_NEAR(mxx, 0.659, 1e-3);
+  EXPECT_NEAR(sum, 1.050, 1e-3);
+  stretched_lattice_sums(2.0, 2.35, mxx, sum);
+  EXPECT_NEAR(mxx, 0.966, 1e-3);
+  EXPECT_NEAR(sum, 1.0045, 1e-4);
+}
+
 }  // namespace
 }  // namespace bsph
