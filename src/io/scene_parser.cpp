@@ -145,7 +145,6 @@ struct Parser {
   Scene& s;
   int D = 0;
   std::vector<toml::source_region> region_sources, deposit_sources;
-  toml::source_region integrator_source;
 
   void scene_table(TableReader& root) {
     auto t = root.table("scene");
@@ -314,7 +313,6 @@ struct Parser {
       s.time.dt_max = t->number_or("dt_max", s.time.dt_max, Bound::positive());
       s.time.max_steps = t->integer_or("max_steps", s.time.max_steps, Bound::at_least(1));
       s.time.leapfrog = t->string("integrator", {"predictor_corrector", "leapfrog"}).value_or("predictor_corrector") == "leapfrog";
-      if (s.time.leapfrog) integrator_source = t->source_of("integrator");
       t->finish();
     }
     if (auto t = root.table("numerics")) {
@@ -762,20 +760,6 @@ struct Parser {
     }
   }
 
-  // The leapfrog's one evaluation per step may not change the set of particles (its last
-  // kick follows it), and the open faces' buffers move particles in and out at each step.
-  void integrator_checks() {
-    if (!s.time.leapfrog) return;
-    for (const auto& axis : s.domain.faces)
-      for (FaceKind k : axis)
-        if (k == FaceKind::Inflow || k == FaceKind::Outflow) {
-          issues.add(integrator_source, "time.integrator",
-                     "expected \"predictor_corrector\" in a scene with open (inflow or outflow) faces: the leapfrog "
-                     "does not take the particles the open faces add and remove between its kicks yet");
-          return;
-        }
-  }
-
   // Checks that need the assembled particles: every region must contribute some.
   void lattice_checks() {
     if (!issues.empty()) return;
@@ -811,7 +795,7 @@ Scene parse_table(toml::table& doc, const std::string& source, const std::vector
   s.source = source;
   if (issues.empty()) {
     TableReader root(doc, "", issues);
-    Parser p{issues, s, 0, {}, {}, {}};
+    Parser p{issues, s, 0, {}, {}};
     p.scene_table(root);
     if (p.D == 0) {
       root.finish();
@@ -831,7 +815,6 @@ Scene parse_table(toml::table& doc, const std::string& source, const std::vector
     p.stillness_table(root);
     p.output_table(root);
     p.reference_table(root);
-    p.integrator_checks();
     root.finish();
     p.lattice_checks();
   }

@@ -116,7 +116,14 @@ class EvaluatorOf final : public Evaluator<D> {
     return rep;
   }
 
-  void reorder_between_steps(Particles<D>& P, Derivatives<D>& f) override {
+  void between_steps(Particles<D>& P, Derivatives<D>& f, double t) override {
+    // Open faces add and remove reals here as at the predictor-corrector's full step; f
+    // follows each particle by its id, and one that just entered starts without rates (its
+    // first half kick leaves it at the inflow's velocity).
+    ids_.assign(P.id.begin(), P.id.begin() + static_cast<std::ptrdiff_t>(P.n_real));
+    const EvalContext ctx{.stage = Stage::Full, .elapsed = 0.0, .time = t, .may_reorder = true, .first = false};
+    for (auto* b : boundaries_) b->after_step(P, ctx);
+    if (P.n_real != ids_.size() || !std::equal(ids_.begin(), ids_.end(), P.id.begin())) follow_ids(P, f);
     if (cfg_.reorder_interval <= 0 || ++full_evaluations_ % cfg_.reorder_interval != 0) return;
     if (!reorder(P)) return;
     auto gather = [&](std::vector<double>& v) {
@@ -193,6 +200,28 @@ class EvaluatorOf final : public Evaluator<D> {
     return fault;
   }
 
+  // Rearranges f from the order of ids_ to the reals' present order; new ids get zero rates.
+  void follow_ids(const Particles<D>& P, Derivatives<D>& f) {
+    std::int64_t top = -1;
+    for (std::int64_t id : ids_) top = std::max(top, id);
+    slot_.assign(static_cast<std::size_t>(top + 1), -1);
+    for (std::size_t k = 0; k < ids_.size(); ++k)
+      if (ids_[k] >= 0) slot_[static_cast<std::size_t>(ids_[k])] = static_cast<std::int64_t>(k);
+    auto follow = [&](std::vector<double>& v) {
+      if (v.empty()) return;
+      scratch_.assign(P.n_real, 0.0);
+      for (std::size_t i = 0; i < P.n_real; ++i) {
+        const std::int64_t id = P.id[i];
+        if (id >= 0 && id <= top && slot_[static_cast<std::size_t>(id)] >= 0)
+          scratch_[i] = v[static_cast<std::size_t>(slot_[static_cast<std::size_t>(id)])];
+      }
+      v.swap(scratch_);
+    };
+    for (auto& a : f.a) follow(a);
+    follow(f.dudt);
+    follow(f.dmdt);
+  }
+
   // Re-sorts the real particles in the cell order of the last grid, so that neighbours sit
   // close in memory (false: not done). Ghost entries of the order are skipped; they are
   // rebuilt next.
@@ -219,6 +248,7 @@ class EvaluatorOf final : public Evaluator<D> {
   WideNeighbours wide_;
   std::vector<std::uint32_t> order_;
   std::vector<double> scratch_;
+  std::vector<std::int64_t> ids_, slot_;  // between steps: the reals' ids before the exchanges
   std::vector<std::uint8_t> wall_mask_;  // with a measured wall only
   std::vector<double> wall_a_, wall_unit_;
   mutable std::vector<std::uint8_t> bad_;

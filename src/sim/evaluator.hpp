@@ -26,10 +26,11 @@ class Evaluator {
   // the last evaluation) predicts h; ctx.may_reorder allows re-sorting the particles by cell
   // (only when no integrator state is live); switches update at half steps.
   virtual EvalReport evaluate(Particles<D>& P, Derivatives<D>& f, const EvalContext& ctx) = 0;
-  // Between two steps of an integrator whose evaluations may not re-sort (the leapfrog):
-  // re-sorts the particles by the last evaluation's cells every reorder_interval calls, and
-  // f (the derivatives at this state) with them.
-  virtual void reorder_between_steps(Particles<D>& P, Derivatives<D>& f) = 0;
+  // Between two steps of an integrator whose evaluations may not change the particles (the
+  // leapfrog), at the state's time t: the boundaries' exchanges of particles (open faces)
+  // and, every reorder_interval calls, the re-sorting by the last evaluation's cells, with f
+  // (the derivatives at this state) following every particle.
+  virtual void between_steps(Particles<D>& P, Derivatives<D>& f, double t) = 0;
 };
 
 struct EvaluatorConfig {

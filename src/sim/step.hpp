@@ -3,8 +3,8 @@
 // and the benchmark all take it: each evaluation told its stage, the time of the state it
 // evaluates and the time since the previous one. The predictor-corrector's evaluation at the
 // full step may re-sort the particles (no integrator state is live then); the leapfrog's
-// single evaluation may not (its last kick follows), so its re-sorting comes before the
-// step, with the derivatives carried along.
+// single evaluation may not (its last kick follows), so the open faces' exchanges and the
+// re-sorting come before the step, with the derivatives carried along.
 #include <utility>
 
 #include "sim/evaluator.hpp"
@@ -38,7 +38,7 @@ void step_once(Evaluator<D>& eval, PredictorCorrector<D>& integrator, Particles<
 template <int D, class OnEvaluation>
 void step_once(Evaluator<D>& eval, Leapfrog<D>& integrator, Particles<D>& P, Derivatives<D>& f, double t, double dt,
                OnEvaluation&& on_evaluation) {
-  eval.reorder_between_steps(P, f);
+  eval.between_steps(P, f, t);
   integrator.step(P, f, dt, [&](Stage stage, double elapsed) {
     on_evaluation(eval.evaluate(
         P, f, EvalContext{.stage = stage, .elapsed = elapsed, .time = t + dt, .may_reorder = false, .first = false}));

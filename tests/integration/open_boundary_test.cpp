@@ -8,7 +8,9 @@
 //  - the planar base case at its coarsest resolution: t_a, f_max and I_w(2 ms) within the
 //    bounds of its convergence runs; the 2D scene agrees with the 1D one.
 // Bounds: docs/validation.md, "Open boundaries and the planar base case (cases/planar/)";
-// they are the measured values + 10 % unless said otherwise.
+// they are the measured values + 10 % unless said otherwise. Every test runs with both
+// integrators (time.integrator), the leapfrog against the predictor-corrector's bounds
+// (docs/validation.md, "Integrators: predictor-corrector and leapfrog").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,12 +23,27 @@ namespace bsph {
 namespace {
 
 using test::read_text;
-using test::run_case;
+
+// The scene's overrides plus the integrator under test.
+class WithIntegrator : public testing::TestWithParam<std::string> {
+ protected:
+  std::vector<std::string> with(std::vector<std::string> o) const {
+    o.push_back("time.integrator=\"" + GetParam() + "\"");
+    return o;
+  }
+  nlohmann::json run_case(const std::string& file, const std::vector<std::string>& o) const {
+    return test::run_case(file, with(o));
+  }
+};
+class OpenBoundaries : public WithIntegrator {};
+class WallLoad : public WithIntegrator {};
+class PlanarBaseCase : public WithIntegrator {};
+class OpenBoundary : public WithIntegrator {};
 
 // 200 m/s through 1 m, 5 passes; as many particles enter as leave. Bounds: about a fifth above
 // the measured density and pressure deviations, and one particle either way.
-TEST(OpenBoundaries, SteadyStreamStaysSteady) {
-  test::Stepper<1> st(read_text(test::source_path("cases/validation/steady_inflow.toml")));
+TEST_P(OpenBoundaries, SteadyStreamStaysSteady) {
+  test::Stepper<1> st(read_text(test::source_path("cases/validation/steady_inflow.toml")), with({}));
   double worst_rho = 0.0, worst_p = 0.0;
   std::size_t nmin = 1000, nmax = 0;
   while (st.time() < 0.025) {
@@ -48,7 +65,7 @@ TEST(OpenBoundaries, SteadyStreamStaysSteady) {
 }
 
 // At dx 2.5e-3. Bounds: the measured L1 errors and shock position + 10 %.
-TEST(OpenBoundaries, StepInflowDrivesTheRankineHugoniotShock) {
+TEST_P(OpenBoundaries, StepInflowDrivesTheRankineHugoniotShock) {
   const auto s = run_case("cases/validation/step_inflow.toml", {});
   ASSERT_EQ(s["status"], "completed");
   const auto& e = s["errors"];
@@ -64,7 +81,7 @@ TEST(OpenBoundaries, StepInflowDrivesTheRankineHugoniotShock) {
 // A weak Riemann problem (p 0.11 | 0.1) whose shock leaves through x = 0.5 by t = 0.6: L1
 // pressure over [0, 0.5] against the exact solution, with the outflow and with a mirror wall
 // there. Bounds: the outflow's measured value + 10 %, and below 0.3 of the mirror wall's.
-TEST(OpenBoundaries, OutflowLetsAWeakWaveLeave) {
+TEST_P(OpenBoundaries, OutflowLetsAWeakWaveLeave) {
   const std::vector<std::string> weak{"region[0].density=0.1375", "region[0].pressure=0.11", "scene.end_time=0.6",
                                       "reference.window=[0.0,0.5]"};
   auto open = weak, wall = weak;
@@ -81,7 +98,7 @@ TEST(OpenBoundaries, OutflowLetsAWeakWaveLeave) {
 // (p - p0) A, A the wall's area as the particles see it, which differs from H by the
 // lattice's quadrature of the pressure integral (A / H - 1 for both kernels, measured:
 // docs/validation.md, "Open boundaries and the planar base case (cases/planar/)").
-TEST(WallLoad, UniformStateGivesPressureTimesHeight) {
+TEST_P(WallLoad, UniformStateGivesPressureTimesHeight) {
   const std::string scene = R"([scene]
 name = "uniform"
 dimension = 2
@@ -106,7 +123,7 @@ face = "x_max"
 p0 = 1.0e5
 )";
   for (const char* kernel : {"wendland_c6", "cubic_spline"}) {
-    test::Stepper<2> st(scene, {std::string("kernel.type=\"") + kernel + "\""});
+    test::Stepper<2> st(scene, with({std::string("kernel.type=\"") + kernel + "\""}));
     auto& P = st.P();
     const double p = P.p[0];  // the lattice's pressure (uniform to round-off)
     for (std::size_t i = 0; i < P.n_real; ++i) ASSERT_NEAR(P.p[i], p, 1e-9 * p);
@@ -122,7 +139,7 @@ p0 = 1.0e5
 // the reflection overshoots (start-up). The bound on load / (p_r - p0) - 1, 1e-3, holds at
 // the three spacings measured; the pressure sampled at the wall instead was a few percent
 // high at every dx.
-TEST(WallLoad, ReflectedShockGivesTheRankineHugoniotPressure) {
+TEST_P(WallLoad, ReflectedShockGivesTheRankineHugoniotPressure) {
   const auto s = run_case("cases/stability/mach9_reflection.toml",
                           {"resolution.spacing=2e-3", "wall_load.face=\"x_max\"", "wall_load.p0=1e5"});
   ASSERT_EQ(s["status"], "completed");
@@ -135,7 +152,7 @@ TEST(WallLoad, ReflectedShockGivesTheRankineHugoniotPressure) {
 // The planar base case in 1D at 8e-3 (cases/planar/unprotected_1d.toml). Bounds: the measured
 // value at 8e-3 within a third of its distance to the 2e-3 value, or 0.5 %, whichever is more
 // (the 1D rows of the planar base case's table).
-TEST(PlanarBaseCase, ArrivalPeakAndImpulseAtTheWall) {
+TEST_P(PlanarBaseCase, ArrivalPeakAndImpulseAtTheWall) {
   const auto s = run_case("cases/planar/unprotected_1d.toml", {"resolution.spacing=8e-3"});
   ASSERT_EQ(s["status"], "completed");
   const auto& w = s["wall_load"];
@@ -155,7 +172,7 @@ TEST(PlanarBaseCase, ArrivalPeakAndImpulseAtTheWall) {
 // Bounds: the measured gaps (2D / 1D - 1) at 8e-3 with a margin of about a tenth (I_w: 0.1 %).
 // Before the inflow columns were made isotropic the 2D arrival was early and the impulse high
 // by far more: this test catches that.
-TEST(PlanarBaseCase, TwoDimensionalRunAgreesWithTheOneDimensional) {
+TEST_P(PlanarBaseCase, TwoDimensionalRunAgreesWithTheOneDimensional) {
   const auto s1 = run_case("cases/planar/unprotected_1d.toml", {"resolution.spacing=8e-3"});
   const auto s2 = run_case("cases/planar/unprotected.toml", {"resolution.spacing=8e-3"});
   ASSERT_EQ(s1["status"], "completed");
@@ -176,11 +193,22 @@ TEST(PlanarBaseCase, TwoDimensionalRunAgreesWithTheOneDimensional) {
 // trades leaked mass out of the run's balance. The bound is the round-off bound of the tests
 // above; the balances before, in "Mass in the foam runs":
 // docs/validation.md, "Obstacles: geometry tool, mirror-image surfaces, skew-gradient walls (cases/trap/)".
-TEST(OpenBoundary, MultimassTradesNoMassWithTheInflowBuffer) {
+TEST_P(OpenBoundary, MultimassTradesNoMassWithTheInflowBuffer) {
   const auto s = run_case("cases/planar/polystyrene_foam_barrier_1d.toml", {"resolution.spacing=1.2e-2"});
   ASSERT_EQ(s["status"], "completed");
-  EXPECT_LT(std::abs(s["open_boundaries"]["mass_balance_relative"].get<double>()), 1e-12);
+  // The leapfrog's bound is ten times its measured 1.5e-10: a particle that leaves between
+  // steps takes its half of a pair's last mass trade with it, while its partner's half comes
+  // in the next first kick (docs/decisions.md, "A leapfrog beside the paper's
+  // predictor-corrector").
+  const double bound = GetParam() == "leapfrog" ? 1.5e-9 : 1e-12;
+  RecordProperty("mass_balance_relative", std::to_string(s["open_boundaries"]["mass_balance_relative"].get<double>()));
+  EXPECT_LT(std::abs(s["open_boundaries"]["mass_balance_relative"].get<double>()), bound);
 }
+
+INSTANTIATE_TEST_SUITE_P(Integrators, OpenBoundaries, testing::Values("predictor_corrector", "leapfrog"));
+INSTANTIATE_TEST_SUITE_P(Integrators, WallLoad, testing::Values("predictor_corrector", "leapfrog"));
+INSTANTIATE_TEST_SUITE_P(Integrators, PlanarBaseCase, testing::Values("predictor_corrector", "leapfrog"));
+INSTANTIATE_TEST_SUITE_P(Integrators, OpenBoundary, testing::Values("predictor_corrector", "leapfrog"));
 
 }  // namespace
 }  // namespace bsph

@@ -176,14 +176,13 @@ TEST(SceneValidation, OpenFacesAndTheirTables) {
   EXPECT_DOUBLE_EQ(ok.wall_load.height, 0.12);
 }
 
-TEST(SceneValidation, LeapfrogOnlyWithoutOpenFaces) {
+TEST(SceneValidation, IntegratorIsOneOfTwo) {
   const Scene lf = parse_scene_text(good, "good.toml", {"time.integrator=\"leapfrog\""});
   EXPECT_TRUE(lf.time.leapfrog);
-  const std::string planar = std::string(BLASTSPH_SOURCE_DIR) + "/cases/planar/unprotected_1d.toml";
-  const auto open = issues_of_file(planar, {"time.integrator=\"leapfrog\""});
-  EXPECT_NE(open.find("time.integrator: expected \"predictor_corrector\" in a scene with open"), std::string::npos) << open;
+  EXPECT_FALSE(parse_scene_text(good, "good.toml").time.leapfrog);
   const auto unknown = issues_of(good, {"time.integrator=\"rk4\""});
   EXPECT_NE(unknown.find("time.integrator"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("leapfrog"), std::string::npos) << unknown;
 }
 
 TEST(SceneValidation, ObstacleTreatmentAndItsKeys) {
