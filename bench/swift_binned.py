@@ -1,9 +1,11 @@
-"""Binned L1 density error of every run of a `blastsph study` directory: the particles' mean
-density in bins of the reference coordinate (x for a Riemann problem, r for Sedov; bins of
-twice the run's spacing over the reference's range) against the exact solution at the bin's
-centre (the run's reference.csv), averaged over the bins. Where the per-particle L1 of
-summary.json is mostly particle noise, the binned one is much smaller; where it is smearing,
-both are close. Prints CSV: variant, spacing_m, particles, L1_density_binned.
+"""Binned L1 density error of every run of a `blastsph study` directory: in bins of the
+reference coordinate (x for a Riemann problem, r for Sedov; bins of twice the run's spacing
+over the reference's range), the particles' mean density against the mean of the exact
+density at the same particles (the run's reference.csv, interpolated), averaged over the
+bins. Averaging both sides over the same particles leaves out the bins' own resolution, so
+the binned error is the per-particle one without the particle noise: much smaller where the
+per-particle L1 of summary.json is noise, close to it where it is smearing. Prints CSV:
+variant, spacing_m, particles, L1_density_binned.
 
     pvpython bench/swift_binned.py STUDY_DIR
 """
@@ -50,13 +52,14 @@ def binned_l1(run):
         q = [p[0] for p in pts]
     lo, hi, w = xs[0], xs[-1], 2.0 * spacing
     nb = max(1, int((hi - lo) / w))
-    sums, counts = [0.0] * nb, [0] * nb
+    sums, exact, counts = [0.0] * nb, [0.0] * nb, [0] * nb
     for qi, ri in zip(q, rho):
         k = int((qi - lo) / w)
         if 0 <= k < nb and lo <= qi <= hi:
             sums[k] += ri
+            exact[k] += interpolate(xs, rho_exact, qi)
             counts[k] += 1
-    err = [abs(sums[k] / counts[k] - interpolate(xs, rho_exact, lo + (k + 0.5) * w)) for k in range(nb) if counts[k]]
+    err = [abs(sums[k] - exact[k]) / counts[k] for k in range(nb) if counts[k]]
     return s["particles"], sum(err) / len(err)
 
 

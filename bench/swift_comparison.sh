@@ -18,6 +18,6 @@ study() {  # name scene resolutions
   pvpython bench/swift_binned.py "$out/$1" > "$out/$1/binned.csv"
 }
 study sod_1d bench/swift/sod_1d.toml 0.0022222,0.0011111,0.00055556,0.00027778   # N = 900 ... 7,200
-study sod_2d bench/swift/sod_2d.toml 0.0104,0.0073,0.0052,0.0037                 # N = 9k ... 73k
+study sod_2d bench/swift/sod_2d.toml 0.0104,0.0073,0.0051726,0.0037              # N = 9k ... 73k (37,376 as SWIFT)
 study sedov_2d bench/swift/sedov_2d.toml 0.015625,0.0110485,0.0078125,0.0055243  # N = 4k ... 33k
 /usr/bin/python3 bench/swift_plot.py "$out"

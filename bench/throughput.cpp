@@ -1,15 +1,18 @@
 // Throughput of the numerical core on a 2D periodic lattice with a random velocity
 // perturbation (no output, no reference): particle-updates per second (particles advanced
-// one full predictor-corrector step, i.e. two derivative evaluations), neighbour pairs per
-// second, wall and CPU seconds and peak memory; median of repeats at each thread count.
+// one full step: two derivative evaluations with the predictor-corrector, one with the
+// leapfrog), neighbour pairs per second, wall and CPU seconds and peak memory; median of
+// repeats at each thread count.
 //
 //   build/bench/blastsph_bench [--particles N] [--steps S] [--repeats R] [--eta E]
 //                              [--kernel wendland_c6|cubic_spline] [--threads 1,2]
+//                              [--integrator predictor_corrector|leapfrog]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -29,7 +32,8 @@ double cpu_seconds() {
   return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
 }
 
-std::string scene_text(long per_side_x, long per_side_y, double eta, const std::string& kernel) {
+std::string scene_text(long per_side_x, long per_side_y, double eta, const std::string& kernel,
+                       const std::string& integrator) {
   const double dx = 1.0 / per_side_x;
   return fmt::format(R"([scene]
 name = "bench"
@@ -41,6 +45,8 @@ max = [1.0, {ly}]
 boundary = {{ x = "periodic", y = "periodic" }}
 [resolution]
 spacing = {dx}
+[time]
+integrator = "{integrator}"
 [kernel]
 type = "{kernel}"
 eta = {eta}
@@ -56,7 +62,8 @@ pressure = 1.0
 velocity_noise = 0.1
 seed = 7
 )",
-                     fmt::arg("ly", per_side_y * dx), fmt::arg("dx", dx), fmt::arg("kernel", kernel), fmt::arg("eta", eta));
+                     fmt::arg("ly", per_side_y * dx), fmt::arg("dx", dx), fmt::arg("kernel", kernel), fmt::arg("eta", eta),
+                     fmt::arg("integrator", integrator));
 }
 
 struct Sample {
@@ -67,7 +74,9 @@ Sample run_once(const bsph::Scene& scene, int steps) {
   auto sim = bsph::assemble<2>(scene);
   auto& P = sim->particles;
   bsph::Derivatives<2> f;
-  bsph::PredictorCorrector<2> pc;
+  std::variant<bsph::PredictorCorrector<2>, bsph::Leapfrog<2>> integrator;
+  if (sim->driver.leapfrog) integrator.emplace<bsph::Leapfrog<2>>();
+  const double evaluations_per_step = sim->driver.leapfrog ? 1.0 : 2.0;
   bsph::first_evaluation(*sim->evaluator, P, f, 0.0);
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = cpu_seconds();
@@ -75,16 +84,21 @@ Sample run_once(const bsph::Scene& scene, int steps) {
   double t = 0.0;
   for (int s = 0; s < steps; ++s) {
     const double dt = bsph::choose_timestep(P, f, sim->driver.timestep).dt;
-    bsph::step_once(*sim->evaluator, pc, P, f, t, dt, [&](bsph::EvalReport&& rep) {
-      pairs += rep.density.neighbours;  // pairs within 2h, self included, per evaluation
-      passes += rep.density.iterations;
-    });
+    std::visit(
+        [&](auto& in) {
+          bsph::step_once(*sim->evaluator, in, P, f, t, dt, [&](bsph::EvalReport&& rep) {
+            pairs += rep.density.neighbours;  // pairs within 2h, self included, per evaluation
+            passes += rep.density.iterations;
+          });
+        },
+        integrator);
     t += dt;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double updates = static_cast<double>(P.n_real) * steps;
   return {wall, cpu_seconds() - c0, updates / wall, static_cast<double>(pairs) / wall,
-          static_cast<double>(pairs) / (2.0 * updates), static_cast<double>(passes) / (2.0 * updates)};
+          static_cast<double>(pairs) / (evaluations_per_step * updates),
+          static_cast<double>(passes) / (evaluations_per_step * updates)};
 }
 
 }  // namespace
@@ -94,7 +108,7 @@ int main(int argc, char** argv) {
   long particles = 100000;
   int steps = 20, repeats = 5;
   double eta = 2.0;
-  std::string kernel = "wendland_c6";
+  std::string kernel = "wendland_c6", integrator = "predictor_corrector";
   std::vector<int> threads = {1, 2};
   app.add_option("--particles", particles, "about this many particles");
   app.add_option("--steps", steps, "steps per repeat");
@@ -102,14 +116,16 @@ int main(int argc, char** argv) {
   app.add_option("--eta", eta, "h = eta V^(1/2); 2.0 ~ 50 neighbours, 1.49 ~ 28");
   app.add_option("--kernel", kernel, "wendland_c6 or cubic_spline");
   app.add_option("--threads", threads, "thread counts")->delimiter(',');
+  app.add_option("--integrator", integrator, "predictor_corrector or leapfrog")
+      ->check(CLI::IsMember({"predictor_corrector", "leapfrog"}));
   CLI11_PARSE(app, argc, argv);
 
   // A strip 4:1 keeps the periodic box from being square, like a tube.
   const long ny = std::max(8L, static_cast<long>(std::lround(std::sqrt(particles / 4.0))));
   const long nx = std::max(8L, particles / ny);
-  const bsph::Scene scene = bsph::parse_scene_text(scene_text(nx, ny, eta, kernel), "bench");
-  fmt::print("# 2D periodic lattice {} x {} = {} particles, kernel {}, eta {}, {} steps x {} repeats\n", nx, ny,
-             nx * ny, kernel, eta, steps, repeats);
+  const bsph::Scene scene = bsph::parse_scene_text(scene_text(nx, ny, eta, kernel, integrator), "bench");
+  fmt::print("# 2D periodic lattice {} x {} = {} particles, kernel {}, eta {}, {}, {} steps x {} repeats\n", nx, ny,
+             nx * ny, kernel, eta, integrator, steps, repeats);
   fmt::print("{:>7} {:>10} {:>10} {:>14} {:>14} {:>10} {:>9} {:>10}\n", "threads", "wall_s", "cpu_s", "updates/s",
              "pairs/s", "neighbours", "h_passes", "rss_MiB");
   for (int t : threads) {

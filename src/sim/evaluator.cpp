@@ -125,16 +125,7 @@ class EvaluatorOf final : public Evaluator<D> {
     for (auto* b : boundaries_) b->after_step(P, ctx);
     if (P.n_real != ids_.size() || !std::equal(ids_.begin(), ids_.end(), P.id.begin())) follow_ids(P, f);
     if (cfg_.reorder_interval <= 0 || ++full_evaluations_ % cfg_.reorder_interval != 0) return;
-    if (!reorder(P)) return;
-    auto gather = [&](std::vector<double>& v) {
-      if (v.empty()) return;
-      scratch_.resize(order_.size());
-      for (std::size_t k = 0; k < order_.size(); ++k) scratch_[k] = v[order_[k]];
-      v.swap(scratch_);
-    };
-    for (auto& a : f.a) gather(a);
-    gather(f.dudt);
-    gather(f.dmdt);
+    if (reorder(P)) remap(f, P.n_real, [&](std::size_t i) { return static_cast<std::int64_t>(order_[i]); });
   }
 
  private:
@@ -207,19 +198,25 @@ class EvaluatorOf final : public Evaluator<D> {
     slot_.assign(static_cast<std::size_t>(top + 1), -1);
     for (std::size_t k = 0; k < ids_.size(); ++k)
       if (ids_[k] >= 0) slot_[static_cast<std::size_t>(ids_[k])] = static_cast<std::int64_t>(k);
-    auto follow = [&](std::vector<double>& v) {
+    remap(f, P.n_real, [&](std::size_t i) {
+      const std::int64_t id = P.id[i];
+      return id >= 0 && id <= top ? slot_[static_cast<std::size_t>(id)] : std::int64_t{-1};
+    });
+  }
+
+  // f's entry i becomes its old entry source(i) (none, 0, where source(i) < 0).
+  template <class Source>
+  void remap(Derivatives<D>& f, std::size_t n, Source&& source) {
+    auto one = [&](std::vector<double>& v) {
       if (v.empty()) return;
-      scratch_.assign(P.n_real, 0.0);
-      for (std::size_t i = 0; i < P.n_real; ++i) {
-        const std::int64_t id = P.id[i];
-        if (id >= 0 && id <= top && slot_[static_cast<std::size_t>(id)] >= 0)
-          scratch_[i] = v[static_cast<std::size_t>(slot_[static_cast<std::size_t>(id)])];
-      }
+      scratch_.assign(n, 0.0);
+      for (std::size_t i = 0; i < n; ++i)
+        if (const std::int64_t k = source(i); k >= 0) scratch_[i] = v[static_cast<std::size_t>(k)];
       v.swap(scratch_);
     };
-    for (auto& a : f.a) follow(a);
-    follow(f.dudt);
-    follow(f.dmdt);
+    for (auto& a : f.a) one(a);
+    one(f.dudt);
+    one(f.dmdt);
   }
 
   // Re-sorts the real particles in the cell order of the last grid, so that neighbours sit

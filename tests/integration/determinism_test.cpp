@@ -1,6 +1,7 @@
 // The same scene and thread count give the same bits, and so do different thread counts
 // (every pair sum is gathered by one thread in cell order); a run repeated from its
-// scene.resolved.toml reproduces the original exactly.
+// scene.resolved.toml reproduces the original exactly. With both integrators; the leapfrog
+// also on the planar base case, whose open faces exchange particles between its steps.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -20,9 +21,12 @@ std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-TEST(Determinism, ThreadCountAndResolvedSceneGiveIdenticalSnapshots) {
+class Determinism : public testing::TestWithParam<std::string> {};
+
+TEST_P(Determinism, ThreadCountAndResolvedSceneGiveIdenticalSnapshots) {
   test::TempDir dir("det");
-  const Scene scene = parse_scene_file(test::source_path("cases/sod_2d.toml"), {"resolution.spacing=0.01"});
+  const Scene scene = parse_scene_file(test::source_path("cases/sod_2d.toml"),
+                                       {"resolution.spacing=0.01", "time.integrator=\"" + GetParam() + "\""});
   run_scene(scene, {dir / "t1", 1, false, false});
   run_scene(scene, {dir / "t2", 2, false, false});
   const Scene again = parse_scene_file((dir / "t2" / "scene.resolved.toml").string());
@@ -37,6 +41,22 @@ TEST(Determinism, ThreadCountAndResolvedSceneGiveIdenticalSnapshots) {
   const std::string r1 = slurp(dir / "t2" / "scene.resolved.toml"), r2 = slurp(dir / "re" / "scene.resolved.toml");
   EXPECT_EQ(r1.substr(r1.find("[conductivity]")), r2.substr(r2.find("[conductivity]")));
 }
+
+TEST_P(Determinism, OpenFacesGiveIdenticalSnapshotsOnAnyThreadCount) {
+  test::TempDir dir("det");
+  const Scene scene = parse_scene_file(test::source_path("cases/planar/unprotected.toml"),
+                                       {"resolution.spacing=1.2e-2", "scene.end_time=3e-4", "output.interval=1.5e-4",
+                                        "time.integrator=\"" + GetParam() + "\""});
+  run_scene(scene, {dir / "t1", 1, false, false});
+  run_scene(scene, {dir / "t2", 2, false, false});
+  for (const char* f : {"particles_00001.vtp", "particles_00002.vtp"}) {
+    const std::string a = slurp(dir / "t1" / f);
+    ASSERT_FALSE(a.empty()) << f;
+    EXPECT_EQ(a, slurp(dir / "t2" / f)) << f << ": 1 vs 2 threads";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Integrators, Determinism, testing::Values("predictor_corrector", "leapfrog"));
 
 }  // namespace
 }  // namespace bsph
