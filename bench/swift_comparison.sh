@@ -12,7 +12,8 @@ repeats=${1:-3}
 out=${2:-out/swift_comparison}
 bin=build/src/blastsph
 mkdir -p "$out"
-variants=(--variant pc:time.integrator=predictor_corrector --variant leapfrog:time.integrator=leapfrog)
+variants=(--variant pc:time.integrator=predictor_corrector --variant leapfrog:time.integrator=leapfrog
+          --variant leapfrog_switches:time.integrator=leapfrog,viscosity.switch=cullen_dehnen,conductivity.switch=gradient_rate)
 study() {  # name scene resolutions
   "$bin" study "$2" --resolutions "$3" "${variants[@]}" --repeats "$repeats" --out "$out/$1" --overwrite --quiet
   pvpython bench/swift_binned.py "$out/$1" > "$out/$1/binned.csv"
