@@ -1,8 +1,9 @@
 #pragma once
 // What one evaluation of the derivatives is told (EvalContext) and what it reports back
 // (EvalReport). Pieces that keep state across steps (the switches) act at the half step, so
-// that a step's two evaluations (f^n for the predictor and f^(n+1/2)) see the same
-// coefficients (docs/decisions.md, "Switches").
+// that a predictor-corrector step's two evaluations (f^n for the predictor and f^(n+1/2))
+// see the same coefficients (docs/decisions.md, "Switches"), and at every evaluation of the
+// leapfrog (Stage::Single), which has one per step.
 #include <cstddef>
 #include <optional>
 
