@@ -12,7 +12,6 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -74,8 +73,7 @@ Sample run_once(const bsph::Scene& scene, int steps) {
   auto sim = bsph::assemble<2>(scene);
   auto& P = sim->particles;
   bsph::Derivatives<2> f;
-  std::variant<bsph::PredictorCorrector<2>, bsph::Leapfrog<2>> integrator;
-  if (sim->driver.leapfrog) integrator.emplace<bsph::Leapfrog<2>>();
+  auto integrator = bsph::make_integrator<2>(sim->driver.leapfrog);
   const double evaluations_per_step = sim->driver.leapfrog ? 1.0 : 2.0;
   bsph::first_evaluation(*sim->evaluator, P, f, 0.0);
   const auto t0 = std::chrono::steady_clock::now();
@@ -84,14 +82,10 @@ Sample run_once(const bsph::Scene& scene, int steps) {
   double t = 0.0;
   for (int s = 0; s < steps; ++s) {
     const double dt = bsph::choose_timestep(P, f, sim->driver.timestep).dt;
-    std::visit(
-        [&](auto& in) {
-          bsph::step_once(*sim->evaluator, in, P, f, t, dt, [&](bsph::EvalReport&& rep) {
-            pairs += rep.density.neighbours;  // pairs within 2h, self included, per evaluation
-            passes += rep.density.iterations;
-          });
-        },
-        integrator);
+    bsph::step_once(*sim->evaluator, integrator, P, f, t, dt, [&](bsph::EvalReport&& rep) {
+      pairs += rep.density.neighbours;  // pairs within 2h, self included, per evaluation
+      passes += rep.density.iterations;
+    });
     t += dt;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
-#include <variant>
 #include <vector>
 
 #include <fmt/format.h>
@@ -38,9 +37,8 @@ class UnstableRun : public std::runtime_error {
 template <int D>
 class Driver {
  public:
-  Driver(DriverConfig cfg, Particles<D>& P, Evaluator<D>& eval) : cfg_(cfg), P_(P), eval_(eval) {
-    if (cfg_.leapfrog) integrator_.template emplace<Leapfrog<D>>();
-  }
+  Driver(DriverConfig cfg, Particles<D>& P, Evaluator<D>& eval)
+      : cfg_(cfg), P_(P), eval_(eval), integrator_(make_integrator<D>(cfg.leapfrog)) {}
 
   void add_observer(RunObserver<D>* o) { observers_.push_back(o); }
   const StepInfo& info() const { return info_; }
@@ -74,14 +72,10 @@ class Driver {
                                    ch.dt, cfg_.dt_collapse, dt_first_, dt_limit_names[static_cast<int>(ch.limit)]),
                        {}});
       double dt = std::min({ch.dt, next_out - info_.time, end - info_.time});
-      std::visit(
-          [&](auto& integrator) {
-            step_once(eval_, integrator, P_, f_, info_.time, dt, [&](EvalReport&& report) {
-              last_ = std::move(report);
-              check(last_.fault);
-            });
-          },
-          integrator_);
+      step_once(eval_, integrator_, P_, f_, info_.time, dt, [&](EvalReport&& report) {
+        last_ = std::move(report);
+        check(last_.fault);
+      });
       info_.time = (next_out - info_.time <= dt) ? next_out : info_.time + dt;
       ++info_.step;
       info_.dt = dt;
@@ -114,7 +108,7 @@ class Driver {
   Particles<D>& P_;
   Evaluator<D>& eval_;
   Derivatives<D> f_;
-  std::variant<PredictorCorrector<D>, Leapfrog<D>> integrator_;
+  Integrator<D> integrator_;
   EvalReport last_;
   StepInfo info_;
   double dt_first_ = 0.0;

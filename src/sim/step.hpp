@@ -6,6 +6,7 @@
 // single evaluation may not (its last kick follows), so the open faces' exchanges and the
 // re-sorting come before the step, with the derivatives carried along.
 #include <utility>
+#include <variant>
 
 #include "sim/evaluator.hpp"
 #include "sph/leapfrog.hpp"
@@ -43,6 +44,21 @@ void step_once(Evaluator<D>& eval, Leapfrog<D>& integrator, Particles<D>& P, Der
     on_evaluation(eval.evaluate(
         P, f, EvalContext{.stage = stage, .elapsed = elapsed, .time = t + dt, .may_reorder = false, .first = false}));
   });
+}
+
+// The scene's integrator, one of the two, as the driver, the tests and the benchmark hold it.
+template <int D>
+using Integrator = std::variant<PredictorCorrector<D>, Leapfrog<D>>;
+
+template <int D>
+Integrator<D> make_integrator(bool leapfrog) {
+  return leapfrog ? Integrator<D>{Leapfrog<D>{}} : Integrator<D>{PredictorCorrector<D>{}};
+}
+
+template <int D, class OnEvaluation>
+void step_once(Evaluator<D>& eval, Integrator<D>& integrator, Particles<D>& P, Derivatives<D>& f, double t, double dt,
+               OnEvaluation&& on_evaluation) {
+  std::visit([&](auto& in) { step_once(eval, in, P, f, t, dt, on_evaluation); }, integrator);
 }
 
 }  // namespace bsph

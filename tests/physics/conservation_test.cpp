@@ -85,7 +85,9 @@ void check_round_off(const BoxRun<D>& r, bool rate_at_step_end) {
   // Momentum: compare with the sum of |m v|, the scale at which round-off accumulates.
   const double pscale = std::sqrt(2.0 * r.t0.mass * r.t0.kinetic);
   for (int d = 0; d < D; ++d) EXPECT_LT(std::abs(r.t1.momentum[d] - r.t0.momentum[d]), 1e-13 * pscale) << "axis " << d;
-  if (rate_at_step_end) EXPECT_LT(r.worst_rate, 1e-12);
+  if (rate_at_step_end) {
+    EXPECT_LT(r.worst_rate, 1e-12);
+  }
 }
 
 class Conservation : public testing::TestWithParam<std::string> {};

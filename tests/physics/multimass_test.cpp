@@ -107,7 +107,9 @@ TEST_P(MultimassIntegrator, ClosedBoxConservesMassMomentumEnergyToRoundOff) {
   for (std::size_t i = 0; i < P.n_real; ++i) pscale += P.m[i] * std::hypot(P.v[0][i], P.v[1][i]);
   for (int d = 0; d < 2; ++d) EXPECT_LT(std::abs(t1.momentum[d] - t0.momentum[d]), 1e-13 * pscale) << "axis " << d;
   // At the state each evaluation saw (conservation_test.cpp says why only there).
-  if (GetParam() == "predictor_corrector") EXPECT_LT(worst_rate, 1e-12);
+  if (GetParam() == "predictor_corrector") {
+    EXPECT_LT(worst_rate, 1e-12);
+  }
   RecordProperty("worst_energy_rate", fmt::format("{:.3e}", worst_rate));
   RecordProperty("mass_drift", fmt::format("{:.3e}", std::abs(t1.mass - t0.mass) / t0.mass));
 }

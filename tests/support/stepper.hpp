@@ -2,7 +2,6 @@
 // Steps an assembled scene by hand (no output, no end time), for tests that look at the
 // state after a given number of steps.
 #include <string>
-#include <variant>
 
 #include "io/scene_parser.hpp"
 #include "sim/simulation.hpp"
@@ -14,8 +13,9 @@ template <int D>
 class Stepper {
  public:
   explicit Stepper(const std::string& scene_text, const std::vector<std::string>& overrides = {})
-      : scene_(parse_scene_text(scene_text, "test.toml", overrides)), sim_(assemble<D>(scene_)) {
-    if (sim_->driver.leapfrog) integrator_.template emplace<Leapfrog<D>>();
+      : scene_(parse_scene_text(scene_text, "test.toml", overrides)),
+        sim_(assemble<D>(scene_)),
+        integrator_(make_integrator<D>(sim_->driver.leapfrog)) {
     first_evaluation(*sim_->evaluator, P(), f_, 0.0);
   }
 
@@ -24,7 +24,7 @@ class Stepper {
   double step(int n) {
     for (int k = 0; k < n; ++k) {
       const double dt = choose_timestep(P(), f_, sim_->driver.timestep).dt;
-      std::visit([&](auto& in) { step_once(*sim_->evaluator, in, P(), f_, t_, dt, [](EvalReport&&) {}); }, integrator_);
+      step_once(*sim_->evaluator, integrator_, P(), f_, t_, dt, [](EvalReport&&) {});
       t_ += dt;
     }
     return t_;
@@ -39,7 +39,7 @@ class Stepper {
   Scene scene_;
   std::unique_ptr<Simulation<D>> sim_;
   Derivatives<D> f_;
-  std::variant<PredictorCorrector<D>, Leapfrog<D>> integrator_;
+  Integrator<D> integrator_;
   double t_ = 0.0;
 };
 
