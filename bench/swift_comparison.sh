@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The side-by-side problems of SWIFT's examples (bench/swift/*.toml: SodShock_1D, SodShock_2D,
-# SedovBlast_2D set-ups), each at 4 resolutions with the paper's predictor-corrector and with
-# the leapfrog: L1(rho) per particle (summary.json) and binned (bench/swift_binned.py),
+# SedovBlast_2D set-ups), each at 4 resolutions with the paper's predictor-corrector, the
+# leapfrog, and the leapfrog with individual time steps: L1(rho) per particle (summary.json) and binned (bench/swift_binned.py),
 # steps, wall and CPU seconds (median of REPEATS), as one CSV per problem and one PNG of
 # error against wall time with SWIFT's measured points beside (docs/performance.md,
 # "Against SWIFT"). Not run by ctest; takes about an hour on 2 cores with REPEATS=3.
@@ -13,7 +13,9 @@ out=${2:-out/swift_comparison}
 bin=build/src/blastsph
 mkdir -p "$out"
 variants=(--variant pc:time.integrator=predictor_corrector --variant leapfrog:time.integrator=leapfrog
-          --variant leapfrog_switches:time.integrator=leapfrog,viscosity.switch=cullen_dehnen,conductivity.switch=gradient_rate)
+          --variant leapfrog_switches:time.integrator=leapfrog,viscosity.switch=cullen_dehnen,conductivity.switch=gradient_rate
+          --variant individual:time.integrator=leapfrog,time.individual_steps=true
+          --variant individual_switches:time.integrator=leapfrog,time.individual_steps=true,viscosity.switch=cullen_dehnen,conductivity.switch=gradient_rate)
 study() {  # name scene resolutions
   "$bin" study "$2" --resolutions "$3" "${variants[@]}" --repeats "$repeats" --out "$out/$1" --overwrite --quiet
   pvpython bench/swift_binned.py "$out/$1" > "$out/$1/binned.csv"

@@ -53,7 +53,7 @@ def main():
     fig, axes = plt.subplots(1, len(PROBLEMS), figsize=(5 * len(PROBLEMS), 4.2))
     for ax, p in zip(axes, PROBLEMS):
         mine = [r for r in rows if r["problem"] == p]
-        for (variant, code), colour in zip(sorted({(r["variant"], r["code"]) for r in mine}), ["C0", "C1", "C3"]):
+        for (variant, code), colour in zip(sorted({(r["variant"], r["code"]) for r in mine}), ["C0", "C1", "C2", "C4", "C5", "C3"]):
             sel = [r for r in mine if r["variant"] == variant and r["code"] == code]
             for key, marker, fill in (("L1_density", "o", colour), ("L1_density_binned", "s", "none")):
                 pts = [(float(r["wall_s"]), float(r[key])) for r in sel if r[key] != ""]

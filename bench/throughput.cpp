@@ -73,8 +73,8 @@ Sample run_once(const bsph::Scene& scene, int steps) {
   auto sim = bsph::assemble<2>(scene);
   auto& P = sim->particles;
   bsph::Derivatives<2> f;
-  auto integrator = bsph::make_integrator<2>(sim->driver.leapfrog);
-  const double evaluations_per_step = sim->driver.leapfrog ? 1.0 : 2.0;
+  auto integrator = bsph::make_integrator<2>(sim->driver.integrator, sim->driver.timestep, sim->evaluator->support());
+  const double evaluations_per_step = sim->driver.integrator.leapfrog ? 1.0 : 2.0;
   bsph::first_evaluation(*sim->evaluator, P, f, 0.0);
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = cpu_seconds();

@@ -31,6 +31,11 @@ struct GhostTable {
     no_mass.clear();
   }
   std::size_t origin_of(std::size_t e) const { return e < n_real ? e : origin[e - n_real]; }
+  // After the reals were renumbered (real p is now new_of_old[p]).
+  void renumber(const std::vector<std::uint32_t>& new_of_old) {
+    for (auto& o : origin)
+      if (o < new_of_old.size()) o = new_of_old[o];
+  }
 
   // Records the entries up to `size` that no boundary described as ghosts of their own,
   // weighing 1 and trading mass.

@@ -16,7 +16,8 @@
 
 namespace bsph {
 
-struct EvalReport;  // sph/eval_context.hpp
+struct EvalReport;    // sph/eval_context.hpp
+struct TimeBinStats;  // sph/individual_steps.hpp
 
 struct StepInfo {
   double time = 0.0;
@@ -26,6 +27,7 @@ struct StepInfo {
   DtLimit limit = DtLimit::Cfl;
   std::uint64_t particle_updates = 0;  // sum over steps of particles advanced
   const EvalReport* eval = nullptr;    // the last evaluation
+  const TimeBinStats* bins = nullptr;  // with individual time steps only
 };
 
 // A run that cannot go on: a fault at one particle, at a time and step.

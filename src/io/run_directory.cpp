@@ -141,6 +141,16 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
   summary["particle_updates"] = info.particle_updates;
   summary["particle_updates_per_s"] = wall > 0 ? static_cast<double>(info.particle_updates) / wall : 0.0;
   summary["peak_memory_mib"] = peak_rss_mib();
+  if (const TimeBinStats* bins = info.bins) {
+    // Bin b: steps of 1/2^b of the macro step; a global step would have updated every
+    // particle at each evaluation.
+    std::size_t top = 0;
+    for (std::size_t b = 0; b < bins->updates.size(); ++b)
+      if (bins->updates[b] > 0) top = b + 1;
+    summary["time_bins"] = {{"evaluations", bins->evaluations},
+                            {"wakeups", bins->wakeups},
+                            {"updates_by_bin", std::vector<std::uint64_t>(bins->updates.begin(), bins->updates.begin() + top)}};
+  }
   // Each piece writes its own part, also after a failure (the histories up to it are kept).
   // The boundaries first: the conservation report balances what crossed the open faces, the
   // obstacles' line reports what the surfaces put back.

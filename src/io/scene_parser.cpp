@@ -145,6 +145,27 @@ struct Parser {
   Scene& s;
   int D = 0;
   std::vector<toml::source_region> region_sources, deposit_sources;
+  std::optional<toml::source_region> individual_steps_source;  // time.individual_steps = true
+
+  // Individual time steps evolve only the particles whose step ends; the pieces that need
+  // every particle at every evaluation are not built for that yet.
+  void individual_steps_checks() {
+    if (!individual_steps_source) return;
+    std::vector<std::string> with;
+    for (const auto& axis : s.domain.faces)
+      for (FaceKind side : axis)
+        if (side == FaceKind::Inflow || side == FaceKind::Outflow)
+          with.push_back("open faces");
+    if (s.multimass.enabled) with.push_back("the multimass correction");
+    if (s.wall_load.enabled) with.push_back("a [wall_load]");
+    if (s.obstacles.enabled) with.push_back("[obstacles]");
+    if (with.empty()) return;
+    with.erase(std::unique(with.begin(), with.end()), with.end());
+    std::string list = with[0];
+    for (std::size_t k = 1; k < with.size(); ++k) list += (k + 1 == with.size() ? " and " : ", ") + with[k];
+    issues.add(*individual_steps_source, "time.individual_steps",
+               "individual time steps work with the box's mirror and periodic faces only; this scene has " + list);
+  }
 
   void scene_table(TableReader& root) {
     auto t = root.table("scene");
@@ -313,6 +334,14 @@ struct Parser {
       s.time.dt_max = t->number_or("dt_max", s.time.dt_max, Bound::positive());
       s.time.max_steps = t->integer_or("max_steps", s.time.max_steps, Bound::at_least(1));
       s.time.leapfrog = t->string("integrator", {"predictor_corrector", "leapfrog"}).value_or("predictor_corrector") == "leapfrog";
+      s.time.individual_steps = t->boolean("individual_steps").value_or(false);
+      s.time.step_levels = static_cast<int>(t->integer_or("step_levels", s.time.step_levels, {1.0, 30.0}));
+      if (s.time.individual_steps) individual_steps_source = t->source_of("individual_steps");
+      if (s.time.individual_steps && !s.time.leapfrog)
+        t->issue("individual_steps", "individual time steps need integrator = \"leapfrog\"");
+      s.time.step_limiter = t->boolean("step_limiter").value_or(true);
+      for (const char* k : {"step_levels", "step_limiter"})
+        if (t->has(k) && !s.time.individual_steps) t->issue(k, "only with individual_steps = true");
       t->finish();
     }
     if (auto t = root.table("numerics")) {
@@ -795,7 +824,7 @@ Scene parse_table(toml::table& doc, const std::string& source, const std::vector
   s.source = source;
   if (issues.empty()) {
     TableReader root(doc, "", issues);
-    Parser p{issues, s, 0, {}, {}};
+    Parser p{issues, s, 0, {}, {}, {}};
     p.scene_table(root);
     if (p.D == 0) {
       root.finish();
@@ -816,6 +845,7 @@ Scene parse_table(toml::table& doc, const std::string& source, const std::vector
     p.output_table(root);
     p.reference_table(root);
     root.finish();
+    p.individual_steps_checks();
     p.lattice_checks();
   }
   if (!issues.empty()) throw SceneError(issues.issues());

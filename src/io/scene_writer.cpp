@@ -78,7 +78,13 @@ std::string resolved_scene_toml(const Scene& s) {
                                   {"dt_collapse", s.time.dt_collapse},
                                   {"dt_max", s.time.dt_max},
                                   {"max_steps", static_cast<std::int64_t>(s.time.max_steps)},
-                                  {"integrator", s.time.leapfrog ? "leapfrog" : "predictor_corrector"}});
+                                  {"integrator", s.time.leapfrog ? "leapfrog" : "predictor_corrector"},
+                                  {"individual_steps", s.time.individual_steps}});
+  if (s.time.individual_steps) {
+    auto& time = *root["time"].as_table();
+    time.insert("step_levels", s.time.step_levels);
+    time.insert("step_limiter", s.time.step_limiter);
+  }
   root.insert("numerics", toml::table{{"reorder_interval", s.numerics.reorder_interval},
                                       {"search_skin", s.numerics.search_skin}});
   toml::array mats;

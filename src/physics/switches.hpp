@@ -103,10 +103,13 @@ struct Switches {
 
   // After the force loop of a half step: new alpha and kappa, and this step's div v and
   // |grad u| become the "previous" values for the next.
-  void complete(const EvalContext&, Particles<D>& P) const {
+  // With individual time steps only the particles evaluated now update, over their own step.
+  void complete(const EvalContext& ctx, Particles<D>& P) const {
     if (!active) return;
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < P.n_real; ++i) {
+    for (std::size_t k = 0; k < ctx.active.size(P.n_real); ++k) {
+      const std::size_t i = ctx.active.at(k);
+      const double dt = ctx.since && !ctx.first ? ctx.since[i] : this->dt;
       const double own = P.divv[i] > 0.0 ? 1.0 : (P.divv[i] < 0.0 ? -1.0 : 0.0);
       const double R = (out->R[i] + own * KernelAt<K, D>(P.h[i]).w(0.0)) / P.n[i];
       if (dt > 0.0) {

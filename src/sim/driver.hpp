@@ -25,7 +25,7 @@ struct DriverConfig {
   long max_steps = 100000000;
   double dt_collapse = 1e-5;  // fraction of the first step's dt below which the run stops
   TimestepParams timestep;
-  bool leapfrog = false;  // kick-drift-kick (sph/leapfrog.hpp) instead of Eqs. (32)-(34)
+  IntegratorChoice integrator;  // Eqs. (32)-(34), or the leapfrog (with individual steps)
 };
 
 class UnstableRun : public std::runtime_error {
@@ -38,7 +38,9 @@ template <int D>
 class Driver {
  public:
   Driver(DriverConfig cfg, Particles<D>& P, Evaluator<D>& eval)
-      : cfg_(cfg), P_(P), eval_(eval), integrator_(make_integrator<D>(cfg.leapfrog)) {}
+      : cfg_(cfg), P_(P), eval_(eval), integrator_(make_integrator<D>(cfg.integrator, cfg.timestep, eval.support())) {
+    if (auto* its = std::get_if<IndividualSteps<D>>(&integrator_)) info_.bins = &its->stats();
+  }
 
   void add_observer(RunObserver<D>* o) { observers_.push_back(o); }
   const StepInfo& info() const { return info_; }
@@ -71,8 +73,9 @@ class Driver {
                                    "binds at this particle",
                                    ch.dt, cfg_.dt_collapse, dt_first_, dt_limit_names[static_cast<int>(ch.limit)]),
                        {}});
-      double dt = std::min({ch.dt, next_out - info_.time, end - info_.time});
-      step_once(eval_, integrator_, P_, f_, info_.time, dt, [&](EvalReport&& report) {
+      const double dt =
+          std::min({longest_step(integrator_, P_, f_, ch.dt), next_out - info_.time, end - info_.time});
+      const std::uint64_t updates = step_once(eval_, integrator_, P_, f_, info_.time, dt, [&](EvalReport&& report) {
         last_ = std::move(report);
         check(last_.fault);
       });
@@ -81,7 +84,7 @@ class Driver {
       info_.dt = dt;
       info_.dt_limit = ch.dt;
       info_.limit = ch.limit;
-      info_.particle_updates += P_.n_real;
+      info_.particle_updates += updates;
       check(scan_for_faults(P_));
       for (auto* o : observers_) o->on_step(P_, info_);
       if (info_.time >= next_out - eps) {

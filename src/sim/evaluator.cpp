@@ -39,6 +39,7 @@ class EvaluatorOf final : public Evaluator<D> {
     for (auto* b : boundaries_) b->confine(P, ctx, rep);
     if (ctx.may_reorder && cfg_.reorder_interval > 0 && ++full_evaluations_ % cfg_.reorder_interval == 0) reorder(P);
     predict_h(P, ctx.elapsed);
+    if (!ctx.active.all()) predict_inactive(P, ctx.active);
 
     // Ghosts out to one support of the largest h, redone wider if the solve lets h grow past
     // it (rare: strong expansion within one step).
@@ -63,7 +64,7 @@ class EvaluatorOf final : public Evaluator<D> {
       // search more cells, everyone else no more than it needs.
       const double sweep = wide_.h_cap() > 0.0 ? std::min(width, K::support * wide_.h_cap() * skin) : width;
       grid_.build(P.x, P.size(), sweep / 3.0);
-      rep.density = solver_.solve(P, grid_, ghosts_.weight.empty() ? nullptr : ghosts_.weight.data());
+      rep.density = solver_.solve(P, grid_, ghosts_.weight.empty() ? nullptr : ghosts_.weight.data(), ctx.active);
       if (K::support * rep.density.h_max <= width || attempt == 4) break;
       width = K::support * rep.density.h_max * skin;
     }
@@ -88,7 +89,9 @@ class EvaluatorOf final : public Evaluator<D> {
     fill_pair_cache<K, D>(P, cache_);
     if (f.dudt.size() != P.n_real || (with_mass && f.dmdt.size() != P.n_real)) f.resize(P.n_real, with_mass);
     forces_->prepare(ctx, P);
-    wide_.build(P, grid_, K::support, WideNeighbours::choose_cap(P, rep.density.h_max));
+    // (With individual steps the solve saw only the active particles; the cap must see all.)
+    wide_.build(P, grid_, K::support,
+                WideNeighbours::choose_cap(P, ctx.active.all() ? rep.density.h_max : std::max(rep.density.h_max, hmax)));
     PairSplit split;
     if (auto* w = wall_probe_) {
       mark_images_across(*w, P);
@@ -98,7 +101,7 @@ class EvaluatorOf final : public Evaluator<D> {
     }
     const NeighbourWeights weights{ghosts_.weight.empty() ? nullptr : ghosts_.weight.data(),
                                    ghosts_.no_mass.empty() ? nullptr : ghosts_.no_mass.data()};
-    forces_->run(P, grid_, cache_, wide_, f, split, weights);
+    forces_->run(P, grid_, cache_, wide_, f, split, weights, ctx.active);
     const ForceStage<D> stage{grid_, cache_, ghosts_, forces_->trades()};
     for (auto* b : boundaries_) b->after_forces(P, f, stage);
     if (auto* w = wall_probe_) {
@@ -116,12 +119,16 @@ class EvaluatorOf final : public Evaluator<D> {
     return rep;
   }
 
+  const CellGrid<D>& cells() const override { return grid_; }
+  const GhostTable& ghosts() const override { return ghosts_; }
+  double support() const override { return K::support; }
+
   void between_steps(Particles<D>& P, Derivatives<D>& f, double t) override {
     // Open faces add and remove reals here as at the predictor-corrector's full step; f
     // follows each particle by its id, and one that just entered starts without rates (its
     // first half kick leaves it at the inflow's velocity).
     ids_.assign(P.id.begin(), P.id.begin() + static_cast<std::ptrdiff_t>(P.n_real));
-    const EvalContext ctx{.stage = Stage::Full, .elapsed = 0.0, .time = t, .may_reorder = true, .first = false};
+    const EvalContext ctx{.stage = Stage::Full, .elapsed = 0.0, .time = t, .may_reorder = true, .first = false, .active = {}, .since = nullptr};
     for (auto* b : boundaries_) b->after_step(P, ctx);
     if (P.n_real != ids_.size() || !std::equal(ids_.begin(), ids_.end(), P.id.begin())) follow_ids(P, f);
     if (cfg_.reorder_interval <= 0 || ++full_evaluations_ % cfg_.reorder_interval != 0) return;
@@ -155,6 +162,20 @@ class EvaluatorOf final : public Evaluator<D> {
     for (std::size_t i = 0; i < P.n_real; ++i) {
       const double rate = -elapsed * P.dndt[i] / (D * P.n[i]);
       P.h[i] *= std::exp(std::clamp(rate, -0.5, 0.5));
+    }
+  }
+
+  // Particles outside the active set are not solved: their number density follows the h
+  // just predicted (n = (eta/h)^D, the solve's own relation), and rho = m n with it.
+  void predict_inactive(Particles<D>& P, const ActiveSet& active) {
+    inactive_.assign(P.n_real, 1);
+    for (std::size_t k = 0; k < active.size(P.n_real); ++k) inactive_[active.at(k)] = 0;
+    const double eta = cfg_.density.eta;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < P.n_real; ++i) {
+      if (!inactive_[i]) continue;
+      P.n[i] = pow_d<D>(eta / P.h[i]);
+      P.rho[i] = P.m[i] * P.n[i];
     }
   }
 
@@ -229,6 +250,11 @@ class EvaluatorOf final : public Evaluator<D> {
       if (k < P.n_real) order_.push_back(k);
     if (order_.size() != P.n_real) return false;  // grid is stale (particle count changed)
     P.permute_real(order_);
+    // The cells and ghost origins follow (individual steps read them between evaluations).
+    new_of_old_.resize(order_.size());
+    for (std::size_t k = 0; k < order_.size(); ++k) new_of_old_[order_[k]] = static_cast<std::uint32_t>(k);
+    grid_.renumber(new_of_old_);
+    ghosts_.renumber(new_of_old_);
     return true;
   }
 
@@ -243,12 +269,13 @@ class EvaluatorOf final : public Evaluator<D> {
   CellGrid<D> grid_;
   PairCache cache_;
   WideNeighbours wide_;
-  std::vector<std::uint32_t> order_;
+  std::vector<std::uint32_t> order_, new_of_old_;
   std::vector<double> scratch_;
   std::vector<std::int64_t> ids_, slot_;  // between steps: the reals' ids before the exchanges
   std::vector<std::uint8_t> wall_mask_;  // with a measured wall only
   std::vector<double> wall_a_, wall_unit_;
   mutable std::vector<std::uint8_t> bad_;
+  std::vector<std::uint8_t> inactive_;  // with individual steps only
   long full_evaluations_ = 0;
 };
 

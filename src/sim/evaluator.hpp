@@ -11,6 +11,7 @@
 #include "diagnostics/wall_force_probe.hpp"
 #include "materials/material_table.hpp"
 #include "sim/pair_forces.hpp"
+#include "sph/cell_grid.hpp"
 #include "sph/density_h.hpp"
 #include "sph/eval_context.hpp"
 #include "sph/kernel.hpp"
@@ -31,6 +32,12 @@ class Evaluator {
   // and, every reorder_interval calls, the re-sorting by the last evaluation's cells, with f
   // (the derivatives at this state) following every particle.
   virtual void between_steps(Particles<D>& P, Derivatives<D>& f, double t) = 0;
+  // The neighbour cells of the last evaluation (reals and ghosts at the state it saw; kept
+  // valid across the re-sorting between steps) and what its ghosts are images of.
+  virtual const CellGrid<D>& cells() const = 0;
+  virtual const GhostTable& ghosts() const = 0;
+  // The kernel's support in units of h (pairs interact within support max(h_i, h_j)).
+  virtual double support() const = 0;
 };
 
 struct EvaluatorConfig {

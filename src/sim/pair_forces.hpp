@@ -43,9 +43,11 @@ class PairForces {
   virtual void prepare(const EvalContext& ctx, Particles<D>& P) = 0;
   virtual void complete(const EvalContext& ctx, Particles<D>& P) = 0;
   // dv/dt, du/dt (and dm/dt) of the reals into f; dn/dt into P.dndt; the measured wall's
-  // share into `split` (sph/pair_loop.hpp, PairSplit), when it has a mask.
+  // share into `split` (sph/pair_loop.hpp, PairSplit), when it has a mask; for the particles
+  // of `active` only.
   virtual void run(Particles<D>& P, const CellGrid<D>& grid, const PairCache& cache, const WideNeighbours& wide,
-                   Derivatives<D>& f, const PairSplit& split, const NeighbourWeights& weights) const = 0;
+                   Derivatives<D>& f, const PairSplit& split, const NeighbourWeights& weights,
+                   const ActiveSet& active) const = 0;
   // The mass-exchanging term as boundaries see it (null without one).
   virtual const MassTrades<D>* trades() const = 0;
 };

@@ -37,8 +37,9 @@ class PairForcesOf final : public PairForces<D, K> {
     std::apply([&](auto&... t) { (bsph::complete(t, ctx, P), ...); }, terms_);
   }
   void run(Particles<D>& P, const CellGrid<D>& grid, const PairCache& cache, const WideNeighbours& wide,
-           Derivatives<D>& f, const PairSplit& split, const NeighbourWeights& weights) const override {
-    Loop::run(P, grid, cache, wide, f.a, f.dudt, f.dmdt, terms_, split, weights);
+           Derivatives<D>& f, const PairSplit& split, const NeighbourWeights& weights,
+           const ActiveSet& active) const override {
+    Loop::run(P, grid, cache, wide, f.a, f.dudt, f.dmdt, terms_, split, weights, active);
   }
   const MassTrades<D>* trades() const override { return trades_.get(); }
 

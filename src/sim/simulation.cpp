@@ -159,7 +159,9 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* 
   sim->driver.timestep.energy_change = scene.time.energy_change;
   sim->driver.timestep.density_change = scene.time.density_change;
   sim->driver.dt_collapse = scene.time.dt_collapse;
-  sim->driver.leapfrog = scene.time.leapfrog;
+  sim->driver.integrator = {.leapfrog = scene.time.leapfrog,
+                            .individual_steps = scene.time.individual_steps,
+                            .individual = {.levels = scene.time.step_levels, .limiter = scene.time.step_limiter}};
   sim->driver.timestep.dt_max = scene.time.dt_max;
   return sim;
 }

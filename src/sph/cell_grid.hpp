@@ -28,6 +28,12 @@ class CellGrid {
 
   // Point indices in cell order.
   const std::vector<std::uint32_t>& order() const { return index_; }
+  // After the points [0, count) were renumbered (point p is now new_of_old[p]), at the same
+  // positions: the grid stays valid for the new numbers.
+  void renumber(const std::vector<std::uint32_t>& new_of_old) {
+    for (auto& k : index_)
+      if (k < new_of_old.size()) k = new_of_old[k];
+  }
   double cell_size() const { return cell_; }
   std::size_t cell_count() const { return start_.empty() ? 0 : start_.size() - 1; }
 

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sph/active_set.hpp"
 #include "sph/cell_grid.hpp"
 #include "sph/density_h_stats.hpp"
 #include "sph/kernel.hpp"
@@ -33,21 +34,24 @@ class DensityHSolver {
   // Solves every real particle, starting from its current h (the caller's prediction), with
   // neighbours taken from `grid` (which must hold reals and ghosts). `nu`, when given, weighs
   // each entry's term of the sums (an obstacle's wall particle stands for nu fluid particles,
-  // boundaries/skew_gradient_walls.hpp); without it every entry counts once.
-  DensityHStats solve(Particles<D>& P, const CellGrid<D>& grid, const double* nu = nullptr) const {
-    return nu ? solve_impl<true>(P, grid, nu) : solve_impl<false>(P, grid, nu);
+  // boundaries/skew_gradient_walls.hpp); without it every entry counts once. Only the
+  // particles of `active` are solved (all by default).
+  DensityHStats solve(Particles<D>& P, const CellGrid<D>& grid, const double* nu = nullptr,
+                      const ActiveSet& active = {}) const {
+    return nu ? solve_impl<true>(P, grid, nu, active) : solve_impl<false>(P, grid, nu, active);
   }
 
  private:
   template <bool Weighted>
-  DensityHStats solve_impl(Particles<D>& P, const CellGrid<D>& grid, const double* nu) const;
+  DensityHStats solve_impl(Particles<D>& P, const CellGrid<D>& grid, const double* nu, const ActiveSet& active) const;
 
   DensityHParams prm_;
 };
 
 template <int D, class K>
 template <bool Weighted>
-DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D>& grid, const double* nu) const {
+DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D>& grid, const double* nu,
+                                               const ActiveSet& active) const {
   const double etaD = pow_d<D>(prm_.eta);
   const double sqrt_tol = std::sqrt(prm_.tolerance);
   std::uint64_t iters = 0, ngb = 0, regathers = 0;
@@ -61,7 +65,8 @@ DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D
     std::vector<double> ws;  // and their weights, when entries are weighted
     rs.reserve(256);
 #pragma omp for schedule(dynamic, 128)
-    for (std::size_t i = 0; i < P.n_real; ++i) {
+    for (std::size_t k = 0; k < active.size(P.n_real); ++k) {
+      const std::size_t i = active.at(k);
       Vec<D> xi;
       for (int d = 0; d < D; ++d) xi[d] = P.x[d][i];
       double h = P.h[i];

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <optional>
 
+#include "sph/active_set.hpp"
 #include "sph/density_h_stats.hpp"
 #include "sph/particle_fault.hpp"
 #include "sph/predictor_corrector.hpp"
@@ -19,6 +20,11 @@ struct EvalContext {
   double time = 0.0;         // time of the state being evaluated
   bool may_reorder = false;  // no integrator state is live: particles may be re-sorted
   bool first = false;        // the evaluation at the start, before any step
+  // With individual time steps: the particles whose step ends now (the rest keep their
+  // rates and are only predicted), and per real particle the time since it was last
+  // evaluated (its step; null: `elapsed` for all).
+  ActiveSet active;
+  const double* since = nullptr;
 };
 
 struct EvalReport {

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "sph/active_set.hpp"
 #include "sph/cell_grid.hpp"
 #include "sph/kernel.hpp"
 #include "sph/pair_data.hpp"
@@ -53,24 +54,27 @@ template <int D, class K, class... Terms>
 struct PairLoop {
   // Evaluates dv/dt and du/dt of the real particles into a, dudt; stores dn/dt into P.dndt.
   // Each i sweeps the grid out to support max(h_i, h_cap); the wide neighbours (h_j > h_cap)
-  // that reach i from further away come from `wide`.
+  // that reach i from further away come from `wide`. Only the particles of `active` are
+  // evaluated; the others keep their rates.
   static constexpr bool with_mass = (exchanges_mass<Terms>() || ...);
 
   static void run(Particles<D>& P, const CellGrid<D>& grid, const PairCache& cache, const WideNeighbours& wide,
                   std::array<std::vector<double>, D>& a, std::vector<double>& dudt, std::vector<double>& dmdt,
-                  const std::tuple<Terms...>& terms, const PairSplit& split = {}, const NeighbourWeights& weights = {}) {
+                  const std::tuple<Terms...>& terms, const PairSplit& split = {}, const NeighbourWeights& weights = {},
+                  const ActiveSet& active = {}) {
     // Weighted neighbours (obstacles) get their own loop: scenes without them pay nothing per pair.
     if (weights.weight)
-      run_impl<true>(P, grid, cache, wide, a, dudt, dmdt, terms, split, weights);
+      run_impl<true>(P, grid, cache, wide, a, dudt, dmdt, terms, split, weights, active);
     else
-      run_impl<false>(P, grid, cache, wide, a, dudt, dmdt, terms, split, weights);
+      run_impl<false>(P, grid, cache, wide, a, dudt, dmdt, terms, split, weights, active);
   }
 
  private:
   template <bool Weighted>
   static void run_impl(Particles<D>& P, const CellGrid<D>& grid, const PairCache& cache, const WideNeighbours& wide,
                        std::array<std::vector<double>, D>& a, std::vector<double>& dudt, std::vector<double>& dmdt,
-                       const std::tuple<Terms...>& terms, const PairSplit& split, const NeighbourWeights& weights) {
+                       const std::tuple<Terms...>& terms, const PairSplit& split, const NeighbourWeights& weights,
+                       const ActiveSet& active) {
     const double* __restrict ih = cache.ih.data();
     const double* __restrict gn = cache.gn.data();
     const double* __restrict hh = P.h.data();
@@ -79,7 +83,8 @@ struct PairLoop {
     const Particles<D>& Q = P;
     constexpr auto all = std::index_sequence_for<Terms...>{};
 #pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < Q.n_real; ++i) {
+    for (std::size_t k = 0; k < active.size(Q.n_real); ++k) {
+      const std::size_t i = active.at(k);
       const SelfData<D> s = self_data(Q, cache, i);
       Vec<D> xi;
       for (int d = 0; d < D; ++d) xi[d] = Q.x[d][i];

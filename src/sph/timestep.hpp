@@ -38,6 +38,26 @@ struct TimestepChoice {
   std::size_t particle;  // where the binding limit was found
 };
 
+// Offers offer(limit, dt) every limit at particle i (dt_max excepted).
+template <int D, class Offer>
+void timestep_limits(const Particles<D>& P, const Derivatives<D>& f, const TimestepParams& prm, std::size_t i,
+                     Offer&& offer) {
+  double v2 = 0.0, a2 = 0.0;
+  for (int d = 0; d < D; ++d) {
+    v2 += P.v[d][i] * P.v[d][i];
+    a2 += f.a[d][i] * f.a[d][i];
+  }
+  offer(DtLimit::Cfl, prm.cfl * P.h[i] / (std::sqrt(v2) + P.c[i]));
+  if (a2 > 0.0) offer(DtLimit::Acceleration, prm.accel * std::sqrt(P.h[i] / std::sqrt(a2)));
+  if (prm.energy_change > 0.0 && f.dudt[i] < 0.0) offer(DtLimit::EnergyChange, prm.energy_change * P.u[i] / -f.dudt[i]);
+  if (prm.density_change > 0.0 && P.dndt[i] != 0.0)
+    offer(DtLimit::DensityChange, prm.density_change * P.n[i] / std::abs(P.dndt[i]));
+  // rho = m n: an exchange of mass (multimass correction) changes density too.
+  if (prm.density_change > 0.0 && !f.dmdt.empty() && f.dmdt[i] != 0.0)
+    offer(DtLimit::DensityChange, prm.density_change * P.m[i] / std::abs(f.dmdt[i]));
+}
+
+// The one step every particle can take (the global time step).
 template <int D>
 TimestepChoice choose_timestep(const Particles<D>& P, const Derivatives<D>& f, const TimestepParams& prm) {
   constexpr double inf = std::numeric_limits<double>::infinity();
@@ -50,24 +70,19 @@ TimestepChoice choose_timestep(const Particles<D>& P, const Derivatives<D>& f, c
       at[static_cast<int>(l)] = i;
     }
   };
-  for (std::size_t i = 0; i < P.n_real; ++i) {
-    double v2 = 0.0, a2 = 0.0;
-    for (int d = 0; d < D; ++d) {
-      v2 += P.v[d][i] * P.v[d][i];
-      a2 += f.a[d][i] * f.a[d][i];
-    }
-    offer(DtLimit::Cfl, prm.cfl * P.h[i] / (std::sqrt(v2) + P.c[i]), i);
-    if (a2 > 0.0) offer(DtLimit::Acceleration, prm.accel * std::sqrt(P.h[i] / std::sqrt(a2)), i);
-    if (prm.energy_change > 0.0 && f.dudt[i] < 0.0) offer(DtLimit::EnergyChange, prm.energy_change * P.u[i] / -f.dudt[i], i);
-    if (prm.density_change > 0.0 && P.dndt[i] != 0.0)
-      offer(DtLimit::DensityChange, prm.density_change * P.n[i] / std::abs(P.dndt[i]), i);
-    // rho = m n: an exchange of mass (multimass correction) changes density too.
-    if (prm.density_change > 0.0 && !f.dmdt.empty() && f.dmdt[i] != 0.0)
-      offer(DtLimit::DensityChange, prm.density_change * P.m[i] / std::abs(f.dmdt[i]), i);
-  }
+  for (std::size_t i = 0; i < P.n_real; ++i)
+    timestep_limits(P, f, prm, i, [&](DtLimit l, double t) { offer(l, t, i); });
   offer(DtLimit::Maximum, prm.dt_max, 0);
   const auto k = static_cast<std::size_t>(std::min_element(best.begin(), best.end()) - best.begin());
   return {best[k], static_cast<DtLimit>(k), at[k]};
+}
+
+// The step particle i can take by its own limits (individual time steps).
+template <int D>
+double particle_timestep(const Particles<D>& P, const Derivatives<D>& f, const TimestepParams& prm, std::size_t i) {
+  double dt = prm.dt_max;
+  timestep_limits(P, f, prm, i, [&](DtLimit, double t) { dt = std::min(dt, t); });
+  return dt;
 }
 
 }  // namespace bsph

@@ -7,6 +7,7 @@
 
 #include "io/run_directory.hpp"
 #include "io/scene_parser.hpp"
+#include "support/integrators.hpp"
 #include "support/temp_dir.hpp"
 
 namespace bsph {
@@ -16,13 +17,15 @@ struct L1 {
   double density, velocity, pressure, internal_energy;
 };
 
-// Each test with both integrators (time.integrator): the leapfrog against the same bounds.
+// Each test with each integrator (time.integrator, time.individual_steps) against the same
+// bounds, but the energy drift of individual steps, which do not conserve energy to the
+// integrator's order (docs/validation.md, "Individual time steps").
 class Sod : public testing::TestWithParam<std::string> {};
 
 L1 run_sod(const std::string& scene_file, double spacing, nlohmann::json* summary_out = nullptr) {
   test::TempDir dir("sod");
-  const Scene scene = parse_scene_file(test::source_path(scene_file), {"resolution.spacing=" + std::to_string(spacing),
-                                                                       "time.integrator=\"" + Sod::GetParam() + "\""});
+  const Scene scene = parse_scene_file(
+      test::source_path(scene_file), test::with_integrator({"resolution.spacing=" + std::to_string(spacing)}, Sod::GetParam()));
   RunOptions opt{dir / "run", 0, false, false};
   const auto s = run_scene(scene, opt);
   if (summary_out) *summary_out = s;
@@ -59,7 +62,9 @@ TEST_P(Sod, OneDimensionalAgainstExactSolution) {
   expect_converging(coarse, fine);
   // Mirror walls do no work: energy is conserved up to the integrator's error; the bound is
   // about ten times the measured drift of the 400-particle row.
-  EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), 5e-5);
+  // With individual steps twice their measured drift (docs/validation.md, "Individual time steps").
+  const bool individual = GetParam() == "individual_steps";
+  EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), individual ? 9.3e-5 : 5e-5);
   EXPECT_EQ(s["conservation"]["mass"]["relative_drift"].get<double>(), 0.0);
 }
 
@@ -72,10 +77,10 @@ TEST_P(Sod, TwoDimensionalTubeAgainstExactSolution) {
   expect_below(coarse, {1.60e-2, 3.27e-2, 2.22e-2, 6.80e-2}, "dx = 0.01");
   expect_below(fine, {9.40e-3, 1.81e-2, 1.27e-2, 4.28e-2}, "dx = 0.005");
   expect_converging(coarse, fine);
-  EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), 1e-4);
+  EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), GetParam() == "individual_steps" ? 1.2e-4 : 1e-4);
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, Sod, testing::Values("predictor_corrector", "leapfrog"));
+INSTANTIATE_TEST_SUITE_P(Integrators, Sod, testing::Values("predictor_corrector", "leapfrog", "individual_steps"));
 
 }  // namespace
 }  // namespace bsph

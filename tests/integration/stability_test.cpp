@@ -3,7 +3,9 @@
 // energy and pressure stay non-negative throughout, the L1 errors and the problem's measures
 // (shock positions, reflected state, plateaus) stay within the measured values + 10 %, and
 // the energy drift within twice the measured drift. Each case with both integrators: the
-// leapfrog against the same accuracy bounds, its energy drift against twice its own.
+// leapfrog against the same accuracy bounds, its energy drift against twice its own; and
+// with individual time steps (all but the multimass water_air_tube), against the same
+// bounds but a few of their own and twice their own drift.
 // Bounds: docs/validation.md, "The stability suite (cases/stability/)" (the first row of each
 // case, and the table of its measures), and for water_air_tube (its mm_on 0.0025 row):
 // docs/validation.md, "Material interfaces (cases/materials/, cases/stability/water_air_tube.toml)".
@@ -13,9 +15,11 @@
 #include <map>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "io/run_directory.hpp"
 #include "io/scene_parser.hpp"
+#include "support/integrators.hpp"
 #include "support/temp_dir.hpp"
 
 namespace bsph {
@@ -38,6 +42,27 @@ const std::map<std::string, double> leapfrog_energy_drift = {
     {"toro_5", 1.7e-04}, {"leblanc", 8.9e-05}, {"mach9_reflection", 1.1e-04}, {"noh_2d", 2.2e-03},
     {"water_air_tube", 1.5e-04}, {"sedov_2d", 3.4e-03}};
 
+// Twice the measured drift with individual time steps at the same resolution:
+// docs/validation.md, "Individual time steps".
+const std::map<std::string, double> individual_steps_energy_drift = {
+    {"toro_1", 1.9e-04}, {"toro_2", 5.6e-05},  {"toro_3", 5.0e-06},           {"toro_4", 2.6e-05},
+    {"toro_5", 1.7e-04}, {"leblanc", 1.3e-03}, {"mach9_reflection", 2.9e-04}, {"noh_2d", 1.9e-03},
+    {"sedov_2d", 1.2e-03}};
+// Where individual steps measured above a bound of the global steps, their own (measured +
+// 10 %, same section): LeBlanc's contact spike, and the Mach 9.4 reflection's pressure.
+const std::map<std::string, std::map<std::string, double>> individual_steps_bounds = {
+    {"leblanc", {{"velocity", 0.0757}, {"internal_energy", 0.0769}, {"right_shock_x_error", 1.012}}},
+    {"mach9_reflection", {{"reflected_pressure_relative_error", 0.00085}}}};
+
+// The bound on key k of case c with the integrator.
+double bound_of(const std::string& c, const std::string& k, double bound, const std::string& integrator) {
+  if (integrator != "individual_steps") return bound;
+  const auto it = individual_steps_bounds.find(c);
+  if (it == individual_steps_bounds.end()) return bound;
+  const auto b = it->second.find(k);
+  return b == it->second.end() ? bound : b->second;
+}
+
 // What ctest's test list shows of a case: its name.
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
@@ -47,9 +72,9 @@ TEST_P(Stability, CompletesPositiveAndAccurate) {
   const Case& c = std::get<0>(GetParam());
   const std::string& integrator = std::get<1>(GetParam());
   test::TempDir dir("stability");
-  const Scene scene = parse_scene_file(test::source_path("cases/stability/" + c.name + ".toml"),
-                                       {"resolution.spacing=" + std::to_string(c.spacing), "output.interval=0",
-                                        "time.integrator=\"" + integrator + "\""});
+  const Scene scene = parse_scene_file(
+      test::source_path("cases/stability/" + c.name + ".toml"),
+      test::with_integrator({"resolution.spacing=" + std::to_string(c.spacing), "output.interval=0"}, integrator));
   const auto s = run_scene(scene, {dir / "run", 0, false, false});
   ASSERT_EQ(s["status"], "completed");
   const auto& pos = s["positivity"];
@@ -59,21 +84,21 @@ TEST_P(Stability, CompletesPositiveAndAccurate) {
   for (const auto& [k, bound] : c.l1) {
     const double e = s["errors"]["L1"][k].get<double>();
     RecordProperty("L1_" + k, std::to_string(e));
-    EXPECT_LT(e, bound) << "L1 " << k;
+    EXPECT_LT(e, bound_of(c.name, k, bound, integrator)) << "L1 " << k;
   }
   for (const auto& [k, bound] : c.metrics) {
     const double v = s["errors"]["metrics"][k].get<double>();
     RecordProperty(k, std::to_string(v));
-    EXPECT_LT(std::abs(v), bound) << k;
+    EXPECT_LT(std::abs(v), bound_of(c.name, k, bound, integrator)) << k;
   }
-  const double drift = integrator == "leapfrog" ? leapfrog_energy_drift.at(c.name) : c.energy_drift;
+  const double drift = integrator == "leapfrog"           ? leapfrog_energy_drift.at(c.name)
+                       : integrator == "individual_steps" ? individual_steps_energy_drift.at(c.name)
+                                                          : c.energy_drift;
   RecordProperty("energy_drift", std::to_string(s["conservation"]["energy"]["relative_drift"].get<double>()));
   EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), drift);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Cases, Stability,
-    testing::Combine(testing::Values(
+const std::vector<Case> cases = {
         Case{"toro_1", 0.005, {{"density", 0.0106}, {"velocity", 0.0132}, {"pressure", 0.0122}, {"internal_energy", 0.0238}}, {{"right_shock_x_error", 0.00233}}, 2.1e-06},
         Case{"toro_2", 0.005, {{"density", 0.0154}, {"velocity", 0.0152}, {"pressure", 0.00606}, {"internal_energy", 0.022}}, {}, 0.00058},
         Case{"toro_3", 0.005, {{"density", 0.052}, {"velocity", 0.303}, {"pressure", 10.6}, {"internal_energy", 29.3}}, {{"right_shock_x_error", 0.000995}}, 1.6e-05},
@@ -87,11 +112,27 @@ INSTANTIATE_TEST_SUITE_P(
         // water_air_tube: the floor on the smallest pressure is the measured minimum + 10 %; the
         // water goes into tension at start-up, which a stiffened gas admits (p > -p_inf).
         Case{"water_air_tube", 0.0025, {{"density", 3.57}, {"velocity", 55.5}, {"pressure", 8.0e+06}, {"internal_energy", 1.41e+05}}, {}, 2.6e-05, -4.8e+08},
-        Case{"sedov_2d", 0.02, {{"density", 0.201}, {"velocity", 0.0955}, {"pressure", 0.0889}}, {{"peak_density_relative_error", 0.406}, {"shock_radius_error", 0.0271}}, 0.0077}),
-                     testing::Values("predictor_corrector", "leapfrog")),
-    [](const testing::TestParamInfo<std::tuple<Case, std::string>>& info) {
-      return std::get<0>(info.param).name + (std::get<1>(info.param) == "leapfrog" ? "_leapfrog" : "");
-    });
+        Case{"sedov_2d", 0.02, {{"density", 0.201}, {"velocity", 0.0955}, {"pressure", 0.0889}}, {{"peak_density_relative_error", 0.406}, {"shock_radius_error", 0.0271}}, 0.0077}};
+
+// Individual time steps do not run the multimass correction (water_air_tube).
+std::vector<Case> single_mass_cases() {
+  std::vector<Case> out;
+  for (const Case& c : cases)
+    if (c.name != "water_air_tube") out.push_back(c);
+  return out;
+}
+
+std::string case_name(const testing::TestParamInfo<std::tuple<Case, std::string>>& info) {
+  const std::string& in = std::get<1>(info.param);
+  return std::get<0>(info.param).name + (in == "predictor_corrector" ? "" : "_" + in);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, Stability,
+                         testing::Combine(testing::ValuesIn(cases), testing::Values("predictor_corrector", "leapfrog")),
+                         case_name);
+INSTANTIATE_TEST_SUITE_P(IndividualSteps, Stability,
+                         testing::Combine(testing::ValuesIn(single_mass_cases()), testing::Values("individual_steps")),
+                         case_name);
 
 }  // namespace
 }  // namespace bsph

@@ -185,6 +185,27 @@ TEST(SceneValidation, IntegratorIsOneOfTwo) {
   EXPECT_NE(unknown.find("leapfrog"), std::string::npos) << unknown;
 }
 
+TEST(SceneValidation, IndividualStepsNeedTheLeapfrogAndTheBoxFacesOnly) {
+  const Scene ok = parse_scene_text(good, "good.toml", {"time.integrator=\"leapfrog\"", "time.individual_steps=true"});
+  EXPECT_TRUE(ok.time.individual_steps);
+  EXPECT_EQ(ok.time.step_levels, 8);
+  const auto pc = issues_of(good, {"time.individual_steps=true"});
+  EXPECT_NE(pc.find("time.individual_steps: individual time steps need integrator = \"leapfrog\""), std::string::npos) << pc;
+  const auto stray = issues_of(good, {"time.step_levels=4"});
+  EXPECT_NE(stray.find("time.step_levels: only with individual_steps = true"), std::string::npos) << stray;
+  const auto levels = issues_of(good, {"time.integrator=\"leapfrog\"", "time.individual_steps=true", "time.step_levels=31"});
+  EXPECT_NE(levels.find("time.step_levels"), std::string::npos) << levels;
+  const auto mm = issues_of(good, {"time.integrator=\"leapfrog\"", "time.individual_steps=true", "multimass.enabled=true"});
+  EXPECT_NE(mm.find("time.individual_steps: individual time steps work with the box's mirror and periodic faces only; "
+                    "this scene has the multimass correction"),
+            std::string::npos)
+      << mm;
+  const auto open = issues_of(good + "[inflow]\nmaterial = \"air\"\n",
+                              {"domain.boundary={x_min=\"inflow\",x_max=\"mirror\"}", "time.integrator=\"leapfrog\"",
+                               "time.individual_steps=true"});
+  EXPECT_NE(open.find("this scene has open faces"), std::string::npos) << open;
+}
+
 TEST(SceneValidation, ObstacleTreatmentAndItsKeys) {
   const std::string trap = std::string(BLASTSPH_SOURCE_DIR) + "/cases/trap/shock_trap.toml";
   EXPECT_EQ(parse_scene_file(trap).obstacles.treatment, ObstacleTreatment::Mirror);

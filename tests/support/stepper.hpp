@@ -15,7 +15,7 @@ class Stepper {
   explicit Stepper(const std::string& scene_text, const std::vector<std::string>& overrides = {})
       : scene_(parse_scene_text(scene_text, "test.toml", overrides)),
         sim_(assemble<D>(scene_)),
-        integrator_(make_integrator<D>(sim_->driver.leapfrog)) {
+        integrator_(make_integrator<D>(sim_->driver.integrator, sim_->driver.timestep, sim_->evaluator->support())) {
     first_evaluation(*sim_->evaluator, P(), f_, 0.0);
   }
 
@@ -23,7 +23,7 @@ class Stepper {
   // reached.
   double step(int n) {
     for (int k = 0; k < n; ++k) {
-      const double dt = choose_timestep(P(), f_, sim_->driver.timestep).dt;
+      const double dt = longest_step(integrator_, P(), f_, choose_timestep(P(), f_, sim_->driver.timestep).dt);
       step_once(*sim_->evaluator, integrator_, P(), f_, t_, dt, [](EvalReport&&) {});
       t_ += dt;
     }
