@@ -15,8 +15,9 @@
 // step its own limits allow (sph/timestep.hpp), which the present tick must divide.
 //
 // The limiter (Saitoh & Makino 2009, ApJ 697, L99; Durier & Dalla Vecchia 2012, MNRAS 419,
-// 465): no particle steps more than 4x longer than a neighbour (within the reach of either
-// particle's support): an active particle takes at least the bin of its finest neighbour
+// 465): no particle steps more than 4x longer than a neighbour (within its support), and
+// none longer than Eq. (35) at a neighbour allows, so that a cold particle does not step
+// past a hot neighbour's sound (docs/decisions.md says why both): an active particle takes at least the bin of its finest neighbour
 // minus 2, and wakes a neighbour in a coarser bin than its own minus 2, whose step then ends
 // at the next tick of the finer bin. The woken particle keeps its predicted v and u; its
 // half kick becomes the one of the shorter step (v_half follows from the new t_mid), and the
@@ -194,21 +195,20 @@ class IndividualSteps {
   // particle does not step past a hot neighbour's sound, the CFL limit of Eq. (35) with its
   // neighbours' |v| + c. Then the limiter: at least its finest neighbour's bin - 2, and the
   // neighbours coarser than its own bin - 2 are woken. Neighbours: the reals (or their
-  // images) within the support of either particle, from the cells of the evaluation just
-  // made. Returns the fault of a step shorter than a tick.
+  // images) within i's support, from the cells of the evaluation just made; a neighbour
+  // with a larger h that reaches i from further out finds i in its own sweep, and wakes it,
+  // when it is active (a search out to 1.5 supports for them costs run time and changes no
+  // result measurably: docs/performance.md, "Individual time steps"). Returns the fault of
+  // a step shorter than a tick.
   std::optional<ParticleFault> choose_bins(const Particles<D>& P, const Derivatives<D>& f,
                                            const NeighbourCells<D>& cells, Tick now, double delta) {
     const std::size_t n = P.n_real;
-    const double reach_factor = 1.5;  // candidates out to 1.5 supports of i: larger h_j are rare
     auto neighbours = [&](std::uint32_t i, auto&& fn) {
       Vec<D> xi;
       for (int d = 0; d < D; ++d) xi[d] = P.x[d][i];
-      const double hi = P.h[i];
-      cells.grid.for_each_within(xi, reach_factor * support_ * hi, [&](std::uint32_t j, const Vec<D>&, double r2) {
+      cells.grid.for_each_within(xi, support_ * P.h[i], [&](std::uint32_t j, const Vec<D>&, double) {
         if (j >= n) j = cells.origin[j - n];  // an image: its real (across a periodic face, a mirror wall)
-        if (j >= n || j == i) return;
-        const double reach = support_ * std::max(hi, P.h[j]);
-        if (r2 < reach * reach) fn(j);
+        if (j < n && j != i) fn(j);
       });
     };
     // One neighbour sweep: each thread keeps the lists of its particles for the limiter (the

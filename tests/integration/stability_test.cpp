@@ -47,7 +47,7 @@ const std::map<std::string, double> leapfrog_energy_drift = {
 const std::map<std::string, double> individual_steps_energy_drift = {
     {"toro_1", 1.9e-04}, {"toro_2", 5.6e-05},  {"toro_3", 5.0e-06},           {"toro_4", 2.6e-05},
     {"toro_5", 1.7e-04}, {"leblanc", 1.3e-03}, {"mach9_reflection", 2.9e-04}, {"noh_2d", 1.9e-03},
-    {"sedov_2d", 1.2e-03}};
+    {"sedov_2d", 1.1e-03}};
 // Where individual steps measured above a bound of the global steps, their own (measured +
 // 10 %, same section): LeBlanc's contact spike, and the Mach 9.4 reflection's pressure.
 const std::map<std::string, std::map<std::string, double>> individual_steps_bounds = {
