@@ -59,8 +59,14 @@ void add_values(vtkPointData* pd, const char* name, vtkIdType n, const std::vect
                                    std::conditional_t<std::is_same_v<T, std::int32_t>, vtkIntArray, vtkTypeInt64Array>>;
   vtkNew<Array> a;
   a->SetName(name);
-  a->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, src[static_cast<std::size_t>(i)]);
+  if constexpr (std::is_same_v<T, double>) {
+    // The store's own memory, not a copy (VTK keeps it and only reads it while the writer
+    // runs, inside write_vtp): a snapshot's peak memory holds no second copy of each field.
+    a->SetArray(const_cast<double*>(src.data()), n, /*save: VTK does not free it*/ 1);
+  } else {
+    a->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, src[static_cast<std::size_t>(i)]);
+  }
   pd->AddArray(a);
 }
 template <std::size_t D>
