@@ -91,7 +91,7 @@ class EvaluatorOf final : public Evaluator<D> {
     forces_->prepare(ctx, P);
     // (With individual steps the solve saw only the active particles; the cap must see all.)
     wide_.build(P, grid_, K::support,
-                WideNeighbours::choose_cap(P, ctx.active.all() ? rep.density.h_max : std::max(rep.density.h_max, hmax)));
+                wide_.choose_cap(P, ctx.active.all() ? rep.density.h_max : std::max(rep.density.h_max, hmax)));
     PairSplit split;
     if (auto* w = wall_probe_) {
       mark_images_across(*w, P);

@@ -3,6 +3,7 @@
 // Indices [0, n_real) are the particles being evolved; [n_real, size()) are ghosts: entries
 // the boundaries append before each evaluation (periodic copies, mirror images, buffer and
 // wall particles) that only ever appear as neighbours j.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -121,11 +122,14 @@ struct Particles {
   static void copy_entry(std::array<std::vector<double>, D>& f, std::size_t to, std::size_t from) {
     for (auto& c : f) c[to] = c[from];
   }
+  // Copied back rather than swapped, so that the field keeps its capacity for the ghosts the
+  // next evaluation appends (a swapped-in exact-size array regrew every field each time).
   template <class T>
   static void gather_field(std::vector<T>& f, const std::vector<std::uint32_t>& order) {
     std::vector<T> scratch(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = f[order[k]];
-    f.swap(scratch);
+    std::copy(scratch.begin(), scratch.end(), f.begin());
+    f.resize(order.size());
   }
   static void gather_field(std::array<std::vector<double>, D>& f, const std::vector<std::uint32_t>& order) {
     for (auto& c : f) gather_field(c, order);

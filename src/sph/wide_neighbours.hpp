@@ -34,19 +34,20 @@ class WideNeighbours {
   // The cap that keeps the sweep tight: 1.5 times the 90th percentile of h over the reals
   // (no particle is wide when h hardly varies).
   template <int D>
-  static double choose_cap(const Particles<D>& P, double h_max);
+  double choose_cap(const Particles<D>& P, double h_max);
 
  private:
   double h_cap_ = 0.0;
   std::vector<std::uint32_t> start_, idx_;
+  std::vector<double> h_;  // choose_cap's copy, kept: a fresh one every evaluation costs page faults
 };
 
 template <int D>
 double WideNeighbours::choose_cap(const Particles<D>& P, double h_max) {
   if (P.n_real == 0) return h_max;
-  std::vector<double> h(P.h.begin(), P.h.begin() + P.n_real);
-  auto q = h.begin() + static_cast<std::ptrdiff_t>(0.9 * (h.size() - 1));
-  std::nth_element(h.begin(), q, h.end());
+  h_.assign(P.h.begin(), P.h.begin() + static_cast<std::ptrdiff_t>(P.n_real));
+  auto q = h_.begin() + static_cast<std::ptrdiff_t>(0.9 * (h_.size() - 1));
+  std::nth_element(h_.begin(), q, h_.end());
   return std::min(h_max, 1.5 * *q);
 }
 

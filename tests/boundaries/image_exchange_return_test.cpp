@@ -87,7 +87,7 @@ TEST(ImageExchangeReturn, MassAndEnergyTradedWithImagesAreConserved) {
   PairCache cache;
   fill_pair_cache<K, 2>(P, cache);
   WideNeighbours wide;
-  wide.build(P, grid, K::support, WideNeighbours::choose_cap(P, 1.2 * dx));
+  wide.build(P, grid, K::support, wide.choose_cap(P, 1.2 * dx));
   Rates r;
   for (auto& a : r.a) a.assign(P.n_real, 0.0);
   r.dudt.assign(P.n_real, 0.0);

@@ -48,7 +48,7 @@ void check(unsigned seed, double wide_fraction) {
   PairCache cache;
   fill_pair_cache<WendlandC6<D>, D>(P, cache);
   WideNeighbours wide;
-  const double cap = WideNeighbours::choose_cap(P, hmax);
+  const double cap = wide.choose_cap(P, hmax);
   wide.build(P, grid, 2.0, cap);
   if (wide_fraction > 0.0) {
     EXPECT_LT(cap, hmax);
