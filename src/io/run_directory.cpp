@@ -147,9 +147,8 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
     std::size_t top = 0;
     for (std::size_t b = 0; b < bins->updates.size(); ++b)
       if (bins->updates[b] > 0) top = b + 1;
-    summary["time_bins"] = {{"evaluations", bins->evaluations},
-                            {"wakeups", bins->wakeups},
-                            {"updates_by_bin", std::vector<std::uint64_t>(bins->updates.begin(), bins->updates.begin() + top)}};
+    const std::vector<std::uint64_t> by_bin(bins->updates.begin(), bins->updates.begin() + top);
+    summary["time_bins"] = {{"evaluations", bins->evaluations}, {"wakeups", bins->wakeups}, {"updates_by_bin", by_bin}};
   }
   // Each piece writes its own part, also after a failure (the histories up to it are kept).
   // The boundaries first: the conservation report balances what crossed the open faces, the

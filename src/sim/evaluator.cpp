@@ -128,7 +128,13 @@ class EvaluatorOf final : public Evaluator<D> {
     // follows each particle by its id, and one that just entered starts without rates (its
     // first half kick leaves it at the inflow's velocity).
     ids_.assign(P.id.begin(), P.id.begin() + static_cast<std::ptrdiff_t>(P.n_real));
-    const EvalContext ctx{.stage = Stage::Full, .elapsed = 0.0, .time = t, .may_reorder = true, .first = false, .active = {}, .since = nullptr};
+    const EvalContext ctx{.stage = Stage::Full,
+                          .elapsed = 0.0,
+                          .time = t,
+                          .may_reorder = true,
+                          .first = false,
+                          .active = {},
+                          .since = nullptr};
     for (auto* b : boundaries_) b->after_step(P, ctx);
     if (P.n_real != ids_.size() || !std::equal(ids_.begin(), ids_.end(), P.id.begin())) follow_ids(P, f);
     if (cfg_.reorder_interval <= 0 || ++full_evaluations_ % cfg_.reorder_interval != 0) return;

@@ -20,7 +20,14 @@ namespace bsph {
 // The evaluation at the start of a run (time t), before any step.
 template <int D>
 EvalReport first_evaluation(Evaluator<D>& eval, Particles<D>& P, Derivatives<D>& f, double t) {
-  return eval.evaluate(P, f, EvalContext{.stage = Stage::Full, .elapsed = 0.0, .time = t, .may_reorder = false, .first = true, .active = {}, .since = nullptr});
+  return eval.evaluate(P, f,
+                       EvalContext{.stage = Stage::Full,
+                                   .elapsed = 0.0,
+                                   .time = t,
+                                   .may_reorder = false,
+                                   .first = true,
+                                   .active = {},
+                                   .since = nullptr});
 }
 
 // Advances P from time t by dt; f holds the derivatives at the current state on entry and at
@@ -35,7 +42,9 @@ void step_once(Evaluator<D>& eval, PredictorCorrector<D>& integrator, Particles<
                                             .elapsed = elapsed,
                                             .time = t + (stage == Stage::Full ? dt : 0.5 * dt),
                                             .may_reorder = stage == Stage::Full,
-                                            .first = false, .active = {}, .since = nullptr}));
+                                            .first = false,
+                                            .active = {},
+                                            .since = nullptr}));
   });
 }
 
@@ -44,8 +53,14 @@ void step_once(Evaluator<D>& eval, Leapfrog<D>& integrator, Particles<D>& P, Der
                OnEvaluation&& on_evaluation) {
   eval.between_steps(P, f, t);
   integrator.step(P, f, dt, [&](Stage stage, double elapsed) {
-    on_evaluation(eval.evaluate(
-        P, f, EvalContext{.stage = stage, .elapsed = elapsed, .time = t + dt, .may_reorder = false, .first = false, .active = {}, .since = nullptr}));
+    on_evaluation(eval.evaluate(P, f,
+                                EvalContext{.stage = stage,
+                                            .elapsed = elapsed,
+                                            .time = t + dt,
+                                            .may_reorder = false,
+                                            .first = false,
+                                            .active = {},
+                                            .since = nullptr}));
   });
 }
 

@@ -17,9 +17,9 @@
 // The limiter (Saitoh & Makino 2009, ApJ 697, L99; Durier & Dalla Vecchia 2012, MNRAS 419,
 // 465): no particle steps more than 4x longer than a neighbour (within its support), and
 // none longer than Eq. (35) at a neighbour allows, so that a cold particle does not step
-// past a hot neighbour's sound (docs/decisions.md says why both): an active particle takes at least the bin of its finest neighbour
-// minus 2, and wakes a neighbour in a coarser bin than its own minus 2, whose step then ends
-// at the next tick of the finer bin. The woken particle keeps its predicted v and u; its
+// past a hot neighbour's sound (docs/decisions.md says why both): an active particle takes
+// at least the bin of its finest neighbour minus 2, and wakes a neighbour in a coarser bin
+// than its own minus 2, whose step then ends at the next tick of the finer bin. The woken particle keeps its predicted v and u; its
 // half kick becomes the one of the shorter step (v_half follows from the new t_mid), and the
 // positions it drifted so far keep the old v_half (a difference of O(a dt^2), as in SWIFT).
 //
@@ -181,7 +181,8 @@ class IndividualSteps {
     const double dt = static_cast<double>(next - now) * tau;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < P.n_real; ++i) {
-      const double since_mid = (static_cast<double>(now - start_[i]) - 0.5 * static_cast<double>(end_[i] - start_[i])) * tau;
+      const double since_mid =
+          (static_cast<double>(now - start_[i]) - 0.5 * static_cast<double>(end_[i] - start_[i])) * tau;
       for (int d = 0; d < D; ++d) {
         P.x[d][i] += dt * (P.v[d][i] - f.a[d][i] * since_mid);
         P.v[d][i] += dt * f.a[d][i];

@@ -89,7 +89,13 @@ struct HookRun {
   }
 };
 
-constexpr EvalContext first{.stage = Stage::Full, .elapsed = 0.0, .time = 0.0, .may_reorder = false, .first = true, .active = {}, .since = nullptr};
+constexpr EvalContext first{.stage = Stage::Full,
+                             .elapsed = 0.0,
+                             .time = 0.0,
+                             .may_reorder = false,
+                             .first = true,
+                             .active = {},
+                             .since = nullptr};
 
 TEST(BoundaryHooks, EveryHookAtItsPointInListOrder) {
   HookRun r;
@@ -112,7 +118,13 @@ TEST(BoundaryHooks, HalfStepsSkipTheBetweenStepWorkAndUnchangedGhostsAreNotRefre
   HookRun r;
   r.use({&r.quiet, &r.box});
   r.evaluate(first);
-  const EvalReport rep = r.evaluate({.stage = Stage::Half, .elapsed = 1e-4, .time = 1e-4, .may_reorder = false, .first = false, .active = {}, .since = nullptr});
+  const EvalReport rep = r.evaluate({.stage = Stage::Half,
+                                     .elapsed = 1e-4,
+                                     .time = 1e-4,
+                                     .may_reorder = false,
+                                     .first = false,
+                                     .active = {},
+                                     .since = nullptr});
   const std::vector<std::string> expect = {"q.confine", "q.add_ghosts", "q.after_density", "q.refresh_images",
                                            "q.after_forces"};
   EXPECT_EQ(r.log, expect);
