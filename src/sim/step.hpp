@@ -10,6 +10,8 @@
 #include <utility>
 #include <variant>
 
+#include <fmt/format.h>
+
 #include "sim/evaluator.hpp"
 #include "sph/individual_steps.hpp"
 #include "sph/leapfrog.hpp"
@@ -84,6 +86,8 @@ std::uint64_t step_once(Evaluator<D>& eval, IndividualSteps<D>& integrator, Part
                                                       .active = active,
                                                       .since = since});
         ok = !report.fault;
+        // The run's failure report gives the macro step's start; the evaluation's own time:
+        if (report.fault) report.fault->detail += fmt::format(" (at t = {:.6g} s, inside the step)", time);
         on_evaluation(std::move(report));
         return ok;
       },

@@ -123,7 +123,7 @@ class IndividualSteps {
     for (std::size_t i = 0; i < n; ++i) active_[i] = static_cast<std::uint32_t>(i);
     std::uint64_t updates = 0;
     // All start at tick 0, which every bin divides.
-    if (auto bad = choose_bins(P, f, cells(), 0, delta)) return fail(*bad), updates;
+    if (auto bad = choose_bins(P, f, cells(), 0, delta, t0)) return fail(*bad), updates;
     Tick now = 0;
     while (now < ticks) {
       Tick next = ticks;
@@ -153,7 +153,7 @@ class IndividualSteps {
         P.u[i] += half * (f.dudt[i] - du_old_[i]);
       }
       if (now == ticks) break;
-      if (auto bad = choose_bins(P, f, cells(), now, delta)) return fail(*bad), updates;
+      if (auto bad = choose_bins(P, f, cells(), now, delta, t0 + static_cast<double>(now) * tau)) return fail(*bad), updates;
     }
     return updates;
   }
@@ -168,10 +168,18 @@ class IndividualSteps {
     return b;
   }
 
-  ParticleFault collapse(std::size_t i, double dt, double delta) const {
+  // A step that cannot be taken at time t: a limit that is not positive (the energy-change
+  // limit of a negative internal energy) or shorter than a tick.
+  ParticleFault collapse(std::size_t i, double dt, double delta, double t) const {
+    if (!(dt > 0.0) || !std::isfinite(dt))
+      return ParticleFault{i, "time step",
+                           fmt::format("the particle's own step limit {:.3e} s at t = {:.6g} s is not positive and finite",
+                                       dt, t),
+                           {}};
     return ParticleFault{i, "time step",
-                         fmt::format("the particle's step {:.3e} s is below 2^-{} of the macro step {:.3e} s", dt,
-                                     tick_bits, delta),
+                         fmt::format("the particle's step {:.3e} s at t = {:.6g} s is below 2^-{} of the macro step "
+                                     "{:.3e} s",
+                                     dt, t, tick_bits, delta),
                          {}};
   }
 
@@ -202,7 +210,7 @@ class IndividualSteps {
   // result measurably: docs/performance.md, "Individual time steps"). Returns the fault of
   // a step shorter than a tick.
   std::optional<ParticleFault> choose_bins(const Particles<D>& P, const Derivatives<D>& f,
-                                           const NeighbourCells<D>& cells, Tick now, double delta) {
+                                           const NeighbourCells<D>& cells, Tick now, double delta, double t) {
     const std::size_t n = P.n_real;
     auto neighbours = [&](std::uint32_t i, auto&& fn) {
       Vec<D> xi;
@@ -284,7 +292,7 @@ class IndividualSteps {
         }
       }
     }
-    if (bad < n) return collapse(bad, dt_[bad], delta);
+    if (bad < n) return collapse(bad, dt_[bad], delta, t);
     stats_.wakeups += woken;
     return std::nullopt;
   }

@@ -3,15 +3,19 @@
 // bins spread over 9 levels. With the limiter (neighbours' CFL, bins within a factor of 4,
 // wake-ups) the run conserves energy to a few 1e-3 and no particle's pressure falls below
 // the ambient one; without it, the cold neighbours step past the hot spot's push and the
-// energy is off by tens of per cent: the case where the check fires. The time-bin
-// histogram of summary.json accounts for every particle-update.
+// energy is off by tens of per cent: the case where the check fires; with 100x the energy
+// it fails outright, and stops cleanly. The time-bin histogram of summary.json accounts for
+// every particle-update.
 // Bounds: docs/validation.md, "Individual time steps" (the hot-spot rows).
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "io/run_directory.hpp"
 #include "io/scene_parser.hpp"
+#include "sim/driver.hpp"
+#include "support/scene_run.hpp"
 #include "support/temp_dir.hpp"
 
 namespace bsph {
@@ -55,10 +59,15 @@ radius = 0.02
 interval = 0.0
 )";
 
-nlohmann::json run_hot_spot(bool limiter) {
+nlohmann::json run_hot_spot(bool limiter, std::vector<std::string> overrides = {}) {
   test::TempDir dir("hot");
-  const Scene scene = parse_scene_text(hot_spot, "hot_spot.toml", {std::string("time.step_limiter=") + (limiter ? "true" : "false")});
-  return run_scene(scene, {dir / "run", 0, false, false});
+  overrides.push_back(std::string("time.step_limiter=") + (limiter ? "true" : "false"));
+  const Scene scene = parse_scene_text(hot_spot, "hot_spot.toml", overrides);
+  try {
+    return run_scene(scene, {dir / "run", 0, false, false});
+  } catch (const UnstableRun&) {
+    return nlohmann::json::parse(test::read_text((dir / "run" / "summary.json").string()));
+  }
 }
 
 TEST(IndividualSteps, HotSpotStaysStableWithTheLimiter) {
@@ -78,6 +87,19 @@ TEST(IndividualSteps, HotSpotStaysStableWithTheLimiter) {
   EXPECT_GT(bins["updates_by_bin"][0].get<std::uint64_t>(), 0u);
   EXPECT_GT(bins["wakeups"].get<long>(), 0);
   EXPECT_LT(sum, static_cast<std::uint64_t>(s["particles"].get<long>()) * bins["evaluations"].get<std::uint64_t>());
+}
+
+// 100x the energy and no limiter: a cold neighbour's internal energy goes negative within
+// its long step, and the run stops there, at that time, with the failing state kept.
+TEST(IndividualSteps, WithoutTheLimiterAHotterSpotStopsCleanlyWhereItFails) {
+  const auto s = run_hot_spot(false, {"energy_deposit[0].energy=5000"});
+  ASSERT_EQ(s["status"], "failed");
+  const auto& f = s["failure"];
+  EXPECT_EQ(f["quantity"], "time step");
+  const std::string message = f["message"];
+  EXPECT_NE(message.find("is not positive and finite"), std::string::npos) << message;
+  EXPECT_NE(message.find("at t = "), std::string::npos) << message;
+  EXPECT_EQ(f["snapshot"], "failure.vtp");
 }
 
 TEST(IndividualSteps, WithoutTheLimiterTheHotSpotLosesItsEnergyBalance) {
