@@ -83,14 +83,10 @@ class IndividualSteps {
   // The macro step from a state where all particles are in step: dt_min (the global step,
   // the shortest, less a margin) times the largest power of two up to 2^levels that no
   // particle's own limit falls short of.
-  double macro_step(const Particles<D>& P, const Derivatives<D>& f, double dt_min) {
-    dt_.resize(P.n_real);
+  double macro_step(const Particles<D>& P, const Derivatives<D>& f, double dt_min) const {
     double longest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : longest)
-    for (std::size_t i = 0; i < P.n_real; ++i) {
-      dt_[i] = particle_timestep(P, f, limits_, i);
-      longest = std::max(longest, dt_[i]);
-    }
+    for (std::size_t i = 0; i < P.n_real; ++i) longest = std::max(longest, particle_timestep(P, f, limits_, i));
     // dt_min * 2^k, so that the shortest steps fill their bin (not up to half of it).
     // The shortest step is taken 5 % below its limit, so that the limit falling a little
     // during the macro step does not halve it for the rest of it (what that saves:
