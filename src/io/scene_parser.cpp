@@ -167,6 +167,15 @@ struct Parser {
                "individual time steps work with the box's mirror and periodic faces only; this scene has " + list);
   }
 
+  // The skew-gradient walls hold air at rest better with the paper's integrator
+  // (docs/validation.md, "Skew-gradient walls": energy and density spread per integrator).
+  void integrator_advice() {
+    if (s.obstacles.enabled && s.obstacles.treatment == ObstacleTreatment::SkewGradient && s.time.leapfrog)
+      s.warnings.push_back("obstacles.treatment = \"skew_gradient\" with the leapfrog: air at rest beside the walls "
+                           "heats several times faster than with time.integrator = \"predictor_corrector\" "
+                           "(docs/validation.md, \"Skew-gradient walls\")");
+  }
+
   void scene_table(TableReader& root) {
     auto t = root.table("scene");
     if (!t) {
@@ -333,12 +342,12 @@ struct Parser {
       s.time.dt_collapse = t->number_or("dt_collapse", s.time.dt_collapse, {0.0, 1.0, false, true});
       s.time.dt_max = t->number_or("dt_max", s.time.dt_max, Bound::positive());
       s.time.max_steps = t->integer_or("max_steps", s.time.max_steps, Bound::at_least(1));
-      s.time.leapfrog = t->string("integrator", {"predictor_corrector", "leapfrog"}).value_or("predictor_corrector") == "leapfrog";
+      s.time.leapfrog = t->string("integrator", {"predictor_corrector", "leapfrog"}).value_or("leapfrog") == "leapfrog";
       s.time.individual_steps = t->boolean("individual_steps").value_or(false);
       s.time.step_levels = static_cast<int>(t->integer_or("step_levels", s.time.step_levels, {1.0, 30.0}));
       if (s.time.individual_steps) individual_steps_source = t->source_of("individual_steps");
       if (s.time.individual_steps && !s.time.leapfrog)
-        t->issue("individual_steps", "individual time steps need integrator = \"leapfrog\"");
+        t->issue("individual_steps", "individual time steps need the leapfrog, not integrator = \"predictor_corrector\"");
       s.time.step_limiter = t->boolean("step_limiter").value_or(true);
       for (const char* k : {"step_levels", "step_limiter"})
         if (t->has(k) && !s.time.individual_steps) t->issue(k, "only with individual_steps = true");
@@ -846,6 +855,7 @@ Scene parse_table(toml::table& doc, const std::string& source, const std::vector
     p.reference_table(root);
     root.finish();
     p.individual_steps_checks();
+    p.integrator_advice();
     p.lattice_checks();
   }
   if (!issues.empty()) throw SceneError(issues.issues());

@@ -66,7 +66,7 @@ struct TimeSpec {
   double dt_collapse = 1e-5;  // a dt below this fraction of the first step's stops the run
   double dt_max = std::numeric_limits<double>::infinity();
   long max_steps = 100000000;
-  bool leapfrog = false;  // integrator = "leapfrog" (sph/leapfrog.hpp); else the paper's Eqs. (32)-(34)
+  bool leapfrog = true;  // integrator = "leapfrog" (sph/leapfrog.hpp); false: the paper's Eqs. (32)-(34)
   bool individual_steps = false;  // per-particle steps in time bins (sph/individual_steps.hpp)
   int step_levels = 8;            // macro step at most 2^step_levels x the shortest step
   bool step_limiter = true;       // off only for studies of what the limiter prevents

@@ -104,7 +104,7 @@ template <int D>
 using Integrator = std::variant<PredictorCorrector<D>, Leapfrog<D>, IndividualSteps<D>>;
 
 struct IntegratorChoice {
-  bool leapfrog = false;
+  bool leapfrog = true;  // false: the paper's predictor-corrector
   bool individual_steps = false;  // with the leapfrog only
   IndividualStepsParams individual;
 };

@@ -54,14 +54,16 @@ void expect_series_intact(const std::filesystem::path& dir, std::size_t at_least
 }
 
 // The strong blast of Toro's test 3 with every safeguard removed (no dissipation, CFL 1,
-// no energy or density limits): particles interpenetrate and the h solve breaks down.
+// no energy or density limits): particles interpenetrate and the h solve breaks down (or
+// an internal energy goes negative). Snapshots every 0.5 ms: the leapfrog fails in step 29 at
+// t = 1.65 ms, after four of them (the predictor-corrector after 14).
 TEST(Guard, UnstableRunStopsWithExitCodeThreeAndKeepsEarlierOutput) {
   test::TempDir dir("guard");
   const auto out = dir / "run";
   const auto r = run("run " + test::source_path("cases/stability/toro_3.toml") + " --out " + out.string() +
                      " --quiet --set time.cfl=1 --set time.accel=1 --set time.energy_change=0"
                      " --set time.density_change=0 --set viscosity.alpha=0 --set conductivity.kappa=0"
-                     " --set viscosity.switch=none --set conductivity.switch=none --set output.interval=0.001");
+                     " --set viscosity.switch=none --set conductivity.switch=none --set output.interval=0.0005");
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("the run went unstable: particle id"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("neighbours within 2h have rho"), std::string::npos) << r.output;

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <tuple>
 
 #include "support/scene_run.hpp"
 
@@ -23,42 +24,58 @@ using test::run_case;
 struct Tube {
   std::string file;
   double spacing;
-  std::map<std::string, double> l1;  // bounds
-  double shock_x_error;              // bound on |error| in m
-  double energy_drift;
+  std::map<std::string, double> l1;  // bounds, both integrators
+  // Per integrator: the bound on |error| of the transmitted shock's position in m, on the
+  // energy drift, and the lowest pressure allowed.
+  struct Bounds {
+    double shock_x_error, energy_drift, min_pressure;
+  } predictor_corrector, leapfrog;
 };
 
-class TwoMaterialTube : public testing::TestWithParam<Tube> {};
+class TwoMaterialTube : public testing::TestWithParam<std::tuple<Tube, std::string>> {};
 
 TEST_P(TwoMaterialTube, MatchesTheExactRiemannSolution) {
-  const Tube& c = GetParam();
-  const auto s = run_case("cases/" + c.file, {"resolution.spacing=" + std::to_string(c.spacing)});
+  const auto& [c, integrator] = GetParam();
+  const auto& b = integrator == "leapfrog" ? c.leapfrog : c.predictor_corrector;
+  const auto s = run_case("cases/" + c.file, {"resolution.spacing=" + std::to_string(c.spacing),
+                                              "time.integrator=\"" + integrator + "\""});
   ASSERT_EQ(s["status"], "completed");
   EXPECT_GT(s["positivity"]["min_density"]["value"].get<double>(), 0.0);
-  EXPECT_GT(s["positivity"]["min_pressure"]["value"].get<double>(), 0.0);
+  EXPECT_GT(s["positivity"]["min_internal_energy"]["value"].get<double>(), 0.0);
+  EXPECT_GT(s["positivity"]["min_pressure"]["value"].get<double>(), b.min_pressure);
   for (const auto& [k, bound] : c.l1) {
     const double e = s["errors"]["L1"][k].get<double>();
     RecordProperty("L1_" + k, std::to_string(e));
     EXPECT_LT(e, bound) << "L1 " << k;
   }
-  EXPECT_LT(std::abs(s["errors"]["metrics"]["right_shock_x_error"].get<double>()), c.shock_x_error);
-  EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), c.energy_drift);
+  EXPECT_LT(std::abs(s["errors"]["metrics"]["right_shock_x_error"].get<double>()), b.shock_x_error);
+  EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), b.energy_drift);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Cases, TwoMaterialTube,
-    testing::Values(
-        // Bounds: the mm_on 2e-3 row and the transmitted shock's position + 10 %, the energy
-        // drift x 2.
-        Tube{"materials/air_aqueous_foam_tube.toml", 2e-3,
-             {{"density", 0.758}, {"velocity", 0.798}, {"pressure", 5250.0}, {"internal_energy", 910.0}}, 4.6e-4, 8e-7},
-        // Bounds: as above.
-        Tube{"materials/air_polystyrene_tube.toml", 2e-3,
-             {{"density", 0.108}, {"velocity", 0.898}, {"pressure", 10070.0}, {"internal_energy", 348.0}}, 1.2e-4, 9e-6}),
-    [](const testing::TestParamInfo<Tube>& info) {
-      std::string n = info.param.file.substr(info.param.file.find('/') + 1);
-      return n.substr(0, n.find('.'));
-    });
+// Bounds: the predictor-corrector's mm_on 2e-3 row (both integrators meet it) + 10 %; per
+// integrator the transmitted shock's position + 10 %, the energy drift x 2, and the lowest
+// pressure: positive for the predictor-corrector, and for the leapfrog in polystyrene
+// (which holds tension) its measured start-up dip, -1.08e4 Pa, less 10 %.
+const Tube tubes[] = {
+    Tube{"materials/air_aqueous_foam_tube.toml",
+         2e-3,
+         {{"density", 0.758}, {"velocity", 0.798}, {"pressure", 5250.0}, {"internal_energy", 910.0}},
+         {4.6e-4, 8e-7, 0.0},
+         {4.8e-4, 1.25e-5, 0.0}},
+    Tube{"materials/air_polystyrene_tube.toml",
+         2e-3,
+         {{"density", 0.108}, {"velocity", 0.898}, {"pressure", 10070.0}, {"internal_energy", 348.0}},
+         {1.2e-4, 9e-6, 0.0},
+         {2.0e-4, 2.0e-5, -1.2e4}},
+};
+
+INSTANTIATE_TEST_SUITE_P(Cases, TwoMaterialTube,
+                         testing::Combine(testing::ValuesIn(tubes), testing::Values("predictor_corrector", "leapfrog")),
+                         [](const testing::TestParamInfo<std::tuple<Tube, std::string>>& info) {
+                           const std::string& f = std::get<0>(info.param).file;
+                           std::string n = f.substr(f.find('/') + 1);
+                           return n.substr(0, n.find('.')) + "_" + std::get<1>(info.param);
+                         });
 
 // The scene as shipped is seed 1 of bench/interface_convergence.sh. Bounds: the corrected
 // run's max |p/p0 - 1| and L1 pressure + 10 %:

@@ -198,8 +198,8 @@ TEST_P(OpenBoundary, MultimassTradesNoMassWithTheInflowBuffer) {
   ASSERT_EQ(s["status"], "completed");
   // The leapfrog's bound is ten times its measured 1.5e-10: a particle that leaves between
   // steps takes its half of a pair's last mass trade with it, while its partner's half comes
-  // in the next first kick (docs/decisions.md, "A leapfrog beside the paper's
-  // predictor-corrector").
+  // in the next first kick (docs/decisions.md, "The leapfrog as the default, the
+  // paper's predictor-corrector one key away").
   const double bound = GetParam() == "leapfrog" ? 1.5e-9 : 1e-12;
   RecordProperty("mass_balance_relative", std::to_string(s["open_boundaries"]["mass_balance_relative"].get<double>()));
   EXPECT_LT(std::abs(s["open_boundaries"]["mass_balance_relative"].get<double>()), bound);

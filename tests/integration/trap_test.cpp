@@ -122,10 +122,12 @@ TEST(QuiescentTrap, NoiseFallsWithTheSpacing) {
 // ms, which moves the step times (item "Skew-gradient walls"): mass-weighted rms speed and
 // density spread over 9 .. 10 ms, energy drift, put-back count, largest speed. The bounds are
 // the larger of each pair with a quarter to spare (the energy's: twice), so that a change
-// that heats or stirs the air fails.
+// that heats or stirs the air fails. With the predictor-corrector, as measured: the leapfrog
+// heats the air several times faster here, and a scene that combines the two is warned.
 TEST(QuiescentTrap, SkewGradientWallsHoldItAtRestForTenMilliseconds) {
   const auto s = test::run_case("cases/trap/quiescent_trap.toml",
-                                {"obstacles.treatment=skew_gradient", "scene.end_time=1e-2", "stillness.from=9e-3"});
+                                {"obstacles.treatment=skew_gradient", "scene.end_time=1e-2", "stillness.from=9e-3",
+                                 "time.integrator=\"predictor_corrector\""});
   ASSERT_EQ(s["status"], "completed");
   const auto& o = s["obstacles"];
   EXPECT_EQ(o["treatment"], "skew_gradient");
@@ -145,7 +147,8 @@ TEST(QuiescentTrap, SkewGradientWallsHoldItAtRestForTenMilliseconds) {
 TEST(QuiescentTrap, SkewGradientNoiseFallsWithTheSpacing) {
   auto rms = [](const char* dx) {
     const auto s = test::run_case("cases/trap/quiescent_trap.toml",
-                                  {"obstacles.treatment=skew_gradient", std::string("resolution.spacing=") + dx});
+                                  {"obstacles.treatment=skew_gradient", std::string("resolution.spacing=") + dx,
+                                   "time.integrator=\"predictor_corrector\""});
     EXPECT_EQ(s["obstacles"]["particles_inside_max"].get<long>(), 0) << dx;
     EXPECT_LT(s["stillness"]["density_spread"]["late_mean"].get<double>(), 0.025) << dx;
     return s["stillness"]["rms_speed"]["late_mean"].get<double>();

@@ -177,9 +177,9 @@ TEST(SceneValidation, OpenFacesAndTheirTables) {
 }
 
 TEST(SceneValidation, IntegratorIsOneOfTwo) {
-  const Scene lf = parse_scene_text(good, "good.toml", {"time.integrator=\"leapfrog\""});
-  EXPECT_TRUE(lf.time.leapfrog);
-  EXPECT_FALSE(parse_scene_text(good, "good.toml").time.leapfrog);
+  // The leapfrog is the default (docs/decisions.md, "The leapfrog as the default").
+  EXPECT_TRUE(parse_scene_text(good, "good.toml").time.leapfrog);
+  EXPECT_FALSE(parse_scene_text(good, "good.toml", {"time.integrator=\"predictor_corrector\""}).time.leapfrog);
   const auto unknown = issues_of(good, {"time.integrator=\"rk4\""});
   EXPECT_NE(unknown.find("time.integrator"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("leapfrog"), std::string::npos) << unknown;
@@ -189,8 +189,12 @@ TEST(SceneValidation, IndividualStepsNeedTheLeapfrogAndTheBoxFacesOnly) {
   const Scene ok = parse_scene_text(good, "good.toml", {"time.integrator=\"leapfrog\"", "time.individual_steps=true"});
   EXPECT_TRUE(ok.time.individual_steps);
   EXPECT_EQ(ok.time.step_levels, 8);
-  const auto pc = issues_of(good, {"time.individual_steps=true"});
-  EXPECT_NE(pc.find("time.individual_steps: individual time steps need integrator = \"leapfrog\""), std::string::npos) << pc;
+  EXPECT_TRUE(parse_scene_text(good, "good.toml", {"time.individual_steps=true"}).time.individual_steps);
+  const auto pc = issues_of(good, {"time.integrator=\"predictor_corrector\"", "time.individual_steps=true"});
+  EXPECT_NE(pc.find("time.individual_steps: individual time steps need the leapfrog, not integrator = "
+                    "\"predictor_corrector\""),
+            std::string::npos)
+      << pc;
   const auto stray = issues_of(good, {"time.step_levels=4"});
   EXPECT_NE(stray.find("time.step_levels: only with individual_steps = true"), std::string::npos) << stray;
   const auto levels = issues_of(good, {"time.integrator=\"leapfrog\"", "time.individual_steps=true", "time.step_levels=31"});
@@ -216,6 +220,14 @@ TEST(SceneValidation, ObstacleTreatmentAndItsKeys) {
   const auto kind = issues({"obstacles.treatment=walls"});
   EXPECT_NE(kind.find("obstacles.treatment"), std::string::npos) << kind;
   EXPECT_NE(kind.find("skew_gradient"), std::string::npos) << kind;
+  // With the leapfrog the skew-gradient walls warn that the predictor-corrector holds air at
+  // rest better; with the predictor-corrector, or the mirrors, nothing is said.
+  const auto warned = parse_scene_file(trap, {"obstacles.treatment=skew_gradient"}).warnings;
+  ASSERT_EQ(warned.size(), 1u);
+  EXPECT_NE(warned[0].find("time.integrator = \"predictor_corrector\""), std::string::npos) << warned[0];
+  EXPECT_TRUE(parse_scene_file(trap, {"obstacles.treatment=skew_gradient", "time.integrator=\"predictor_corrector\""})
+                  .warnings.empty());
+  EXPECT_TRUE(parse_scene_file(trap).warnings.empty());
 }
 
 TEST(SceneValidation, ObliqueReflectionReferenceKeys) {
