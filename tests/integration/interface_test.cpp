@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <map>
+#include <ostream>
 #include <string>
 #include <tuple>
 
@@ -31,6 +32,9 @@ struct Tube {
     double shock_x_error, energy_drift, min_pressure;
   } predictor_corrector, leapfrog;
 };
+
+// ctest's test titles show the parameter: the scene, not the struct's bytes.
+void PrintTo(const Tube& t, std::ostream* os) { *os << t.file; }
 
 class TwoMaterialTube : public testing::TestWithParam<std::tuple<Tube, std::string>> {};
 
