@@ -10,6 +10,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "app/malloc_tuning.hpp"
 #include "io/obstacle_loader.hpp"
 #include "io/run_directory.hpp"
 #include "io/scene_parser.hpp"
@@ -82,6 +83,7 @@ int run_study_command(const std::string& scene_path, const std::vector<double>& 
 }  // namespace
 
 int main(int argc, char** argv) {
+  bsph::tune_malloc();
   auto logger = spdlog::stderr_color_mt("blastsph");
   logger->set_pattern("blastsph: %v");
   spdlog::set_default_logger(logger);

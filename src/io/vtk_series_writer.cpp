@@ -10,6 +10,8 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSOADataArrayTemplate.h>
+#include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
@@ -18,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -69,17 +72,24 @@ void add_values(vtkPointData* pd, const char* name, vtkIdType n, const std::vect
   }
   pd->AddArray(a);
 }
+// A vector field as three components over the store's own component arrays (no interleaved
+// copy); components beyond D read `zeros`.
 template <std::size_t D>
-void add_values(vtkPointData* pd, const char* name, vtkIdType n, const std::array<std::vector<double>, D>& src) {
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
+vtkSmartPointer<vtkDataArray> soa_vectors(vtkIdType n, const std::array<std::vector<double>, D>& src,
+                                          std::vector<double>& zeros) {
+  auto a = vtkSmartPointer<vtkSOADataArrayTemplate<double>>::New();
   a->SetNumberOfComponents(3);
-  a->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i) {
-    double v[3] = {0.0, 0.0, 0.0};
-    for (std::size_t d = 0; d < D; ++d) v[d] = src[d][static_cast<std::size_t>(i)];
-    a->SetTuple(i, v);
+  for (int c = 0; c < 3; ++c) {
+    double* comp = c < static_cast<int>(D) ? const_cast<double*>(src[static_cast<std::size_t>(c)].data()) : zeros.data();
+    a->SetArray(c, comp, n, /*updateMaxId*/ true, /*save: VTK does not free it*/ true);
   }
+  return a;
+}
+template <std::size_t D>
+void add_values(vtkPointData* pd, const char* name, vtkIdType n, const std::array<std::vector<double>, D>& src,
+                std::vector<double>& zeros) {
+  auto a = soa_vectors(n, src, zeros);
+  a->SetName(name);
   pd->AddArray(a);
 }
 void add_uniform(vtkPointData* pd, const char* name, vtkIdType n, double value) {
@@ -97,18 +107,16 @@ void VtkSeriesWriter<D>::write_vtp(const Particles<D>& P, double time, const std
                                    const std::vector<std::uint8_t>* flags, std::size_t buffers) const {
   const auto n_real = static_cast<vtkIdType>(P.n_real);
   const auto n = static_cast<vtkIdType>(P.n_real + buffers);
+  // Points and vector fields read the store's component arrays in place (the unused ones a
+  // shared zero array): a snapshot's peak memory holds no interleaved copies of them.
+  std::vector<double> zeros(D < 3 ? static_cast<std::size_t>(n) : 0, 0.0);
   vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(n);
-  for (vtkIdType i = 0; i < n; ++i) {
-    double x[3] = {0.0, 0.0, 0.0};
-    for (int d = 0; d < D; ++d) x[d] = P.x[d][i];
-    pts->SetPoint(i, x);
-  }
+  pts->SetData(soa_vectors(n, P.x, zeros));
   vtkNew<vtkPolyData> poly;
   poly->SetPoints(pts);
   // One vertex cell per particle, so the particles render in every representation.
   vtkNew<vtkCellArray> verts;
+  if (n < std::numeric_limits<std::int32_t>::max()) verts->Use32BitStorage();
   verts->AllocateExact(n, n);
   for (vtkIdType i = 0; i < n; ++i) verts->InsertNextCell(1, &i);
   poly->SetVerts(verts);
@@ -135,7 +143,10 @@ void VtkSeriesWriter<D>::write_vtp(const Particles<D>& P, double time, const std
           return;
         }
       }
-      add_values(pd, f.c_str(), n, values);
+      if constexpr (requires { values[0].data(); })
+        add_values(pd, f.c_str(), n, values, zeros);
+      else
+        add_values(pd, f.c_str(), n, values);
     });
     // An optional field the scene holds constant instead (alpha, kappa without a switch).
     if (!written) {

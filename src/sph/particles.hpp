@@ -124,11 +124,14 @@ struct Particles {
   }
   // Copied back rather than swapped, so that the field keeps its capacity for the ghosts the
   // next evaluation appends (a swapped-in exact-size array regrew every field each time).
+  // The scratch persists: a fresh one per field and re-sort was a fresh mapping, page faults
+  // and all, under the fixed malloc thresholds of app/malloc_tuning.hpp.
   template <class T>
   static void gather_field(std::vector<T>& f, const std::vector<std::uint32_t>& order) {
-    std::vector<T> scratch(order.size());
+    static thread_local std::vector<T> scratch;
+    scratch.resize(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = f[order[k]];
-    std::copy(scratch.begin(), scratch.end(), f.begin());
+    std::copy(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(order.size()), f.begin());
     f.resize(order.size());
   }
   static void gather_field(std::array<std::vector<double>, D>& f, const std::vector<std::uint32_t>& order) {
