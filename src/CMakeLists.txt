@@ -14,6 +14,7 @@ add_library(blastsph_core STATIC
   diagnostics/sedov_exact.cpp
   diagnostics/two_shock_theory.cpp
   sim/evaluator.cpp
+  sim/glass_tile.cpp
   sim/initial_conditions.cpp
   sim/pair_forces_cubic_spline_1d.cpp
   sim/pair_forces_cubic_spline_2d.cpp

@@ -22,7 +22,7 @@ blastsph_test(io_tests io/scene_validation_test.cpp io/cli_test.cpp io/output_do
 blastsph_test(integration_tests integration/sod_test.cpp integration/determinism_test.cpp integration/guard_test.cpp
               integration/stability_test.cpp integration/interface_test.cpp
               integration/gauge_test.cpp integration/open_boundary_test.cpp integration/trap_test.cpp
-              integration/individual_steps_test.cpp)
+              integration/individual_steps_test.cpp integration/glass_start_test.cpp)
 add_dependencies(integration_tests blastsph)
 # Long studies: ctest label "long", left out of CI (scripts/test.sh); README says how to run them.
 add_executable(long_tests long/quiescent_trap_long_test.cpp)

@@ -146,6 +146,28 @@ struct Parser {
   int D = 0;
   std::vector<toml::source_region> region_sources, deposit_sources;
   std::optional<toml::source_region> individual_steps_source;  // time.individual_steps = true
+  std::optional<toml::source_region> glass_source;             // resolution.start = "glass"
+
+  // A glass tile repeats with the box's period; a mirror face would meet its own image
+  // arbitrarily close (the lattice keeps half a spacing off every face), and an open face's
+  // buffer and the obstacles' masks are lattices.
+  void glass_checks() {
+    if (!glass_source) return;
+    if (D != 2) {
+      issues.add(*glass_source, "resolution.start", "expected \"lattice\": a glass start is a 2D set-up (in 1D the lattice is uniform)");
+      return;
+    }
+    for (const auto& axis : s.domain.faces)
+      for (FaceKind side : axis)
+        if (side != FaceKind::Periodic) {
+          issues.add(*glass_source, "resolution.start",
+                     "a glass start needs every face of the box periodic (domain.boundary); use \"lattice\" with "
+                     "mirror or open faces");
+          return;
+        }
+    if (s.obstacles.enabled)
+      issues.add(*glass_source, "resolution.start", "a glass start does not run with [obstacles]; use \"lattice\"");
+  }
 
   // Individual time steps evolve only the particles whose step ends; the pieces that need
   // every particle at every evaluation are not built for that yet.
@@ -255,6 +277,10 @@ struct Parser {
       return;
     }
     s.spacing = t->required_number("spacing", Bound::positive()).value_or(0.0);
+    if (t->string("start", {"lattice", "glass"}).value_or("lattice") == "glass") {
+      s.start = ParticleStart::Glass;
+      glass_source = t->source_of("start");
+    }
     if (s.spacing > 0.0 && s.domain.min.size() == static_cast<std::size_t>(D))
       for (int d = 0; d < D; ++d)
         if (s.spacing > s.domain.max[d] - s.domain.min[d])
@@ -855,6 +881,7 @@ Scene parse_table(toml::table& doc, const std::string& source, const std::vector
     p.reference_table(root);
     root.finish();
     p.individual_steps_checks();
+    p.glass_checks();
     p.integrator_advice();
     p.lattice_checks();
   }

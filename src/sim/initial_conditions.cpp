@@ -3,25 +3,17 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
+#include <mutex>
 #include <stdexcept>
+#include <tuple>
 
+#include "sim/glass_tile.hpp"
+#include "sim/splitmix64.hpp"
 #include "sph/kernel_wendland_c6.hpp"
 
 namespace bsph {
 namespace {
-
-// splitmix64 (Steele, Lea & Flood 2014): a tiny generator whose stream is the same on every
-// platform and standard library, so a seeded scene is reproducible everywhere.
-struct SplitMix64 {
-  std::uint64_t s;
-  std::uint64_t next() {
-    std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double symmetric() { return 2.0 * (static_cast<double>(next() >> 11) * 0x1.0p-53) - 1.0; }
-};
 
 template <int D>
 bool inside(const RegionSpec& r, const std::array<double, D>& x) {
@@ -36,6 +28,32 @@ std::vector<long> cell_counts(const std::vector<double>& lo, const std::vector<d
   std::vector<long> n(lo.size());
   for (std::size_t d = 0; d < lo.size(); ++d) n[d] = std::max(1L, std::lround((hi[d] - lo[d]) / s));
   return n;
+}
+
+// Tiles of about this many lattice cells per side: large enough that the repeat is many
+// kernel supports long, small enough that the relaxation's slow long waves are few.
+constexpr int glass_tile_cells = 32;
+constexpr std::uint64_t glass_seed = 0x676c617373ULL;  // "glass"; the tiles are the same on every run
+
+// A glass over [lo, hi) at the lattice's n cells per axis: a whole number of equal tiles per
+// axis, so a periodic box sees the tile's own period at its seam. The tile is relaxed once
+// per size (the scene check and the run build the same particles).
+const GlassTile& glass_for(const std::vector<double>& lo, const std::vector<double>& hi, const std::vector<long>& n,
+                           double eta, std::array<long, 2>& tiles) {
+  std::array<double, 2> size;
+  std::array<int, 2> cells;
+  for (int d = 0; d < 2; ++d) {
+    tiles[d] = std::max(1L, std::lround(static_cast<double>(n[d]) / glass_tile_cells));
+    cells[d] = static_cast<int>(std::max(1L, std::lround(static_cast<double>(n[d]) / static_cast<double>(tiles[d]))));
+    size[d] = (hi[d] - lo[d]) / static_cast<double>(tiles[d]);
+  }
+  static std::mutex guard;
+  static std::map<std::tuple<double, double, int, int, double>, GlassTile> made;
+  const std::lock_guard lock(guard);
+  const auto key = std::make_tuple(size[0], size[1], cells[0], cells[1], eta);
+  auto it = made.find(key);
+  if (it == made.end()) it = made.emplace(key, make_glass_tile(size, cells, eta, glass_seed)).first;
+  return it->second;
 }
 
 }  // namespace
@@ -77,8 +95,28 @@ Particles<D> build_particles(const Scene& scene, const MaterialTable& materials,
         return scene.obstacles.treatment == ObstacleTreatment::Mirror && obstacles->surface_distance(x[0], x[1]) < clearance;
       return false;
     };
-    std::array<long, D> k{};
     std::size_t made = 0;
+    if constexpr (D == 2)
+      if (scene.start == ParticleStart::Glass) {
+        // The parser allows a glass only in a periodic box without obstacles.
+        std::array<long, 2> tiles;
+        const GlassTile& g = glass_for(lo, hi, n, scene.kernel.eta, tiles);
+        const double v = g.size[0] * g.size[1] / static_cast<double>(g.x.size());
+        for (int d = 0; d < D; ++d) step[d] = g.size[d] / g.cells[d];
+        for (long b = 0; b < tiles[1]; ++b)
+          for (long a = 0; a < tiles[0]; ++a)
+            for (const auto& p : g.x) {
+              const std::array<double, D> x{lo[0] + static_cast<double>(a) * g.size[0] + p[0],
+                                            lo[1] + static_cast<double>(b) * g.size[1] + p[1]};
+              if (inside<D>(reg, x)) {
+                seeds.push_back({x, r, v});
+                ++made;
+              }
+            }
+        if (notes) notes->push_back({r, std::vector<double>(step.begin(), step.end()), made});
+        continue;
+      }
+    std::array<long, D> k{};
     for (;;) {
       std::array<double, D> x;
       for (int d = 0; d < D; ++d) x[d] = lo[d] + (static_cast<double>(k[d]) + 0.5) * step[d];

@@ -209,12 +209,17 @@ struct GaugeSpec {
   int line = 0;                  // where the scene defines it (for messages)
 };
 
+// How the regions' boxes are filled: a square lattice (the paper's set-up) or a relaxed glass
+// tiled over the same boxes at the same mean spacing (sim/glass_tile.hpp).
+enum class ParticleStart { Lattice, Glass };
+
 struct Scene {
   std::string source;  // file the scene came from
   std::vector<std::string> warnings;  // accepted, but worth telling the user
   SceneInfo info;
   DomainSpec domain;
   double spacing = 0.0;  // m
+  ParticleStart start = ParticleStart::Lattice;
   KernelSpec kernel;
   ViscositySpec viscosity;
   ConductivitySpec conductivity;

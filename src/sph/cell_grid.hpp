@@ -111,14 +111,41 @@ void CellGrid<D>::for_each_within(const Vec<D>& x, double radius, Fn&& fn) const
     const double half = std::sqrt(r2max - gap2);
     const std::uint32_t k0 = start_[row_base + cell_coord(x[0] - half, 0)];
     const std::uint32_t k1 = start_[row_base + cell_coord(x[0] + half, 0) + 1];
-    for (std::uint32_t k = k0; k < k1; ++k) {
-      Vec<D> dx;
-      double r2 = 0.0;
-      for (int d = 0; d < D; ++d) {
-        dx[d] = x[d] - xs_[d][k];
-        r2 += dx[d] * dx[d];
+    if constexpr (D == 1) {
+      // In 1D the hits are one contiguous run of the row, which the branch predicts well; a
+      // compaction pass cost 1.056x the wall time of Sod 1D (docs/performance.md, "What the
+      // time goes to").
+      for (std::uint32_t k = k0; k < k1; ++k) {
+        Vec<D> dx;
+        dx[0] = x[0] - xs_[0][k];
+        const double r2 = 0.0 + dx[0] * dx[0];
+        if (r2 < r2max) fn(index_[k], dx, r2);
       }
-      if (r2 < r2max) fn(index_[k], dx, r2);
+      return;
+    }
+    // The candidates are first compacted without a branch, then visited. Testing r2 < r2max
+    // as a branch per candidate costs a misprediction on about half of them wherever the
+    // particles are disordered (a square lattice repeats one pattern the predictor learns);
+    // the order of the visits, and so the sums' bits, is the same.
+    constexpr std::uint32_t chunk = 128;
+    std::uint32_t hit[chunk];
+    double hr2[chunk];
+    for (std::uint32_t c0 = k0; c0 < k1; c0 += chunk) {
+      const std::uint32_t c1 = std::min(k1, c0 + chunk);
+      std::uint32_t n = 0;
+      for (std::uint32_t k = c0; k < c1; ++k) {
+        double r2 = 0.0;
+        for (int d = 0; d < D; ++d) r2 += (x[d] - xs_[d][k]) * (x[d] - xs_[d][k]);
+        hit[n] = k;
+        hr2[n] = r2;
+        n += static_cast<std::uint32_t>(r2 < r2max);
+      }
+      for (std::uint32_t m = 0; m < n; ++m) {
+        const std::uint32_t k = hit[m];
+        Vec<D> dx;
+        for (int d = 0; d < D; ++d) dx[d] = x[d] - xs_[d][k];
+        fn(index_[k], dx, hr2[m]);
+      }
     }
   };
   // Squared distance from x to the slab of cells with index c along axis d.

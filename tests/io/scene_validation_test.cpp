@@ -4,6 +4,7 @@
 #include <string>
 
 #include "io/scene_parser.hpp"
+#include "support/temp_dir.hpp"
 
 namespace bsph {
 namespace {
@@ -208,6 +209,21 @@ TEST(SceneValidation, IndividualStepsNeedTheLeapfrogAndTheBoxFacesOnly) {
                               {"domain.boundary={x_min=\"inflow\",x_max=\"mirror\"}", "time.integrator=\"leapfrog\"",
                                "time.individual_steps=true"});
   EXPECT_NE(open.find("this scene has open faces"), std::string::npos) << open;
+}
+
+TEST(SceneValidation, GlassStartNeedsAPeriodicTwoDimensionalBox) {
+  const std::string sod2d = test::source_path("bench/swift/sod_2d.toml");
+  EXPECT_EQ(parse_scene_file(sod2d, {"resolution.start=\"glass\""}).start, ParticleStart::Glass);
+  EXPECT_EQ(parse_scene_file(sod2d, {}).start, ParticleStart::Lattice);
+  const auto one_d = issues_of(good, {"resolution.start=\"glass\""});
+  EXPECT_NE(one_d.find("resolution.start: expected \"lattice\": a glass start is a 2D set-up"), std::string::npos) << one_d;
+  const auto mirror = issues_of_file(sod2d, {"resolution.start=\"glass\"", "domain.boundary={x=\"mirror\",y=\"periodic\"}"});
+  EXPECT_NE(mirror.find("resolution.start: a glass start needs every face of the box periodic"), std::string::npos) << mirror;
+  const auto other = issues_of_file(sod2d, {"resolution.start=\"hexagonal\""});
+  EXPECT_NE(other.find("resolution.start"), std::string::npos) << other;
+  const auto trap = issues_of_file(test::source_path("cases/trap/shock_trap.toml"),
+                                   {"resolution.start=\"glass\"", "domain.boundary={x=\"periodic\",y=\"periodic\"}"});
+  EXPECT_NE(trap.find("a glass start does not run with [obstacles]"), std::string::npos) << trap;
 }
 
 TEST(SceneValidation, ObstacleTreatmentAndItsKeys) {

@@ -128,6 +128,41 @@ TEST(NeighbourSearch, MatchesBruteForceMirrorAndPeriodicCorners2D) {
 }
 
 // A periodic box narrower than the kernel reach needs images of images: still exact.
+// Rows far longer than the walk's 128-candidate compaction chunk: every point within the
+// radius is visited once, with its true offset and distance, in the grid's cell order.
+TEST(NeighbourSearch, LongRowsAreWalkedInChunksWithoutLosingAHit) {
+  std::mt19937 gen(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::array<std::vector<double>, 2> x;
+  for (int k = 0; k < 3000; ++k) {
+    x[0].push_back(u(gen));
+    x[1].push_back(u(gen));
+  }
+  CellGrid<2> grid;
+  grid.build(x, 3000, 0.5);  // 2 x 2 cells: each row holds ~1500 points
+  for (std::uint32_t i = 0; i < 3000; i += 97) {
+    const Vec<2> xi(x[0][i], x[1][i]);
+    const double radius = 0.3;
+    std::vector<std::uint32_t> seen, expected;
+    grid.for_each_within(xi, radius, [&](std::uint32_t j, const Vec<2>& dx, double r2) {
+      EXPECT_DOUBLE_EQ(dx[0], x[0][i] - x[0][j]);
+      EXPECT_DOUBLE_EQ(dx[1], x[1][i] - x[1][j]);
+      EXPECT_DOUBLE_EQ(r2, dx[0] * dx[0] + dx[1] * dx[1]);
+      seen.push_back(j);
+    });
+    for (std::uint32_t j = 0; j < 3000; ++j) {
+      const double dx = x[0][i] - x[0][j], dy = x[1][i] - x[1][j];
+      if (dx * dx + dy * dy < radius * radius) expected.push_back(j);
+    }
+    // The visit order is the grid's cell order.
+    std::vector<std::uint32_t> in_order;
+    for (std::uint32_t j : grid.order())
+      if (std::find(expected.begin(), expected.end(), j) != expected.end()) in_order.push_back(j);
+    EXPECT_GT(expected.size(), 128u);
+    EXPECT_EQ(seen, in_order) << "point " << i;
+  }
+}
+
 TEST(NeighbourSearch, NarrowPeriodicBoxGetsSeveralImages) {
   BoxDomain<2> box;
   box.lo = {0.0, 0.0};
