@@ -37,6 +37,7 @@
 #include "sph/pair_data.hpp"
 #include "sph/particles.hpp"
 #include "sph/predictor_corrector.hpp"
+#include "sph/wide_neighbours.hpp"
 
 namespace bsph {
 
@@ -48,11 +49,12 @@ struct GhostRequest {
   bool exchanges_mass;
 };
 
-// What after_forces is given: the sums' neighbour grid and per-entry cache, the ghosts, and
-// the scene's mass-exchanging term (null when it has none).
+// What after_forces is given: the sums' neighbour grid, how far each entry's sweep reaches
+// and per-entry cache, the ghosts, and the scene's mass-exchanging term (null when it has none).
 template <int D>
 struct ForceStage {
   const CellGrid<D>& grid;
+  const WideNeighbours& reach;
   const PairCache& cache;
   const GhostTable& ghosts;
   const MassTrades<D>* trades;

@@ -26,6 +26,7 @@
 #include "sph/mass_trades.hpp"
 #include "sph/pair_data.hpp"
 #include "sph/particles.hpp"
+#include "sph/wide_neighbours.hpp"
 
 namespace bsph {
 
@@ -33,12 +34,12 @@ class ObstacleMirrors;
 
 class ImageExchangeReturn {
  public:
-  // a, dudt, dmdt hold the pair sums of the reals; `ghosts` says which entry each ghost
-  // carries (a periodic copy of an image counts as that image); `trades` is the scene's
-  // mass-exchanging term.
-  void apply(const Particles<2>& P, const CellGrid<2>& grid, const PairCache& cache, const ObstacleMirrors& mirrors,
-             const GhostTable& ghosts, const MassTrades<2>& trades, std::array<std::vector<double>, 2>& a,
-             std::vector<double>& dudt, std::vector<double>& dmdt);
+  // a, dudt, dmdt hold the pair sums of the reals; `reach` how far each image's sweep must
+  // look; `ghosts` says which entry each ghost carries (a periodic copy of an image counts as
+  // that image); `trades` is the scene's mass-exchanging term.
+  void apply(const Particles<2>& P, const CellGrid<2>& grid, const WideNeighbours& reach, const PairCache& cache,
+             const ObstacleMirrors& mirrors, const GhostTable& ghosts, const MassTrades<2>& trades,
+             std::array<std::vector<double>, 2>& a, std::vector<double>& dudt, std::vector<double>& dmdt);
 
  private:
   std::vector<std::vector<ImageShare<2>>> parts_;  // per thread, kept between evaluations

@@ -42,7 +42,8 @@ class ObstacleMirrors final : public Boundary<2> {
     return true;
   }
   void after_forces(const Particles<2>& P, Derivatives<2>& f, const ForceStage<2>& stage) override {
-    if (stage.trades) image_return_.apply(P, stage.grid, stage.cache, *this, stage.ghosts, *stage.trades, f.a, f.dudt, f.dmdt);
+    if (stage.trades) image_return_.apply(P, stage.grid, stage.reach, stage.cache, *this, stage.ghosts, *stage.trades, f.a,
+                                        f.dudt, f.dmdt);
   }
   void summarize(nlohmann::json& summary, std::vector<std::string>& report) const override;
 

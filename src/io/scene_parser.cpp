@@ -859,7 +859,7 @@ Scene parse_table(toml::table& doc, const std::string& source, const std::vector
   s.source = source;
   if (issues.empty()) {
     TableReader root(doc, "", issues);
-    Parser p{issues, s, 0, {}, {}, {}};
+    Parser p{issues, s, 0, {}, {}, {}, {}};
     p.scene_table(root);
     if (p.D == 0) {
       root.finish();

@@ -18,7 +18,7 @@ class ImageTrades final : public MassTrades<D> {
   explicit ImageTrades(const Term& term) : term_(term) {}
 
   void image_shares(const Particles<D>& P, const CellGrid<D>& grid, const PairCache& cache, std::size_t e,
-                    std::uint32_t j, const Reflection<D>& across, double h_max,
+                    std::uint32_t j, const Reflection<D>& across, double reach_h,
                     std::vector<ImageShare<D>>& out) const override {
     const std::size_t n = P.n_real;
     const FieldView<D> view = field_view(P, cache);
@@ -27,7 +27,7 @@ class ImageTrades final : public MassTrades<D> {
     const SelfData<D> sj = self_data(P, cache, j);
     Vec<D> xe;
     for (int d = 0; d < D; ++d) xe[d] = P.x[d][e];
-    grid.for_each_within(xe, K::support * std::max(P.h[e], h_max), [&](std::uint32_t i, const Vec<D>& d_ei, double r2) {
+    grid.for_each_within(xe, K::support * std::max(P.h[e], reach_h), [&](std::uint32_t i, const Vec<D>& d_ei, double r2) {
       if (i >= n || r2 == 0.0) return;
       const double reach = K::support * std::max(P.h[i], P.h[e]);
       if (r2 >= reach * reach) return;

@@ -102,7 +102,7 @@ class EvaluatorOf final : public Evaluator<D> {
     const NeighbourWeights weights{ghosts_.weight.empty() ? nullptr : ghosts_.weight.data(),
                                    ghosts_.no_mass.empty() ? nullptr : ghosts_.no_mass.data()};
     forces_->run(P, grid_, cache_, wide_, f, split, weights, ctx.active);
-    const ForceStage<D> stage{grid_, cache_, ghosts_, forces_->trades()};
+    const ForceStage<D> stage{grid_, wide_, cache_, ghosts_, forces_->trades()};
     for (auto* b : boundaries_) b->after_forces(P, f, stage);
     if (auto* w = wall_probe_) {
       const auto load = w->load(P.m, wall_a_, wall_unit_, P.n_real);

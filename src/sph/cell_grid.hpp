@@ -33,9 +33,17 @@ class CellGrid {
   void renumber(const std::vector<std::uint32_t>& new_of_old) {
     for (auto& k : index_)
       if (k < new_of_old.size()) k = new_of_old[k];
+    const std::vector<std::uint32_t> old(cell_of_);
+    for (std::size_t p = 0; p < new_of_old.size(); ++p) cell_of_[new_of_old[p]] = old[p];
   }
   double cell_size() const { return cell_; }
+  std::size_t point_count() const { return index_.size(); }
   std::size_t cell_count() const { return start_.empty() ? 0 : start_.size() - 1; }
+
+  // For every point p, the largest value[q] >= 0 over the points q binned within
+  // `radius` of p's cell along each axis (a box of whole cells, so at least every q with
+  // |x_p - x_q| < radius): out[p]. Per cell, then separably along each axis.
+  void max_within(const double* value, double radius, std::vector<double>& out) const;
 
  private:
   int cell_coord(double xd, int d) const {
@@ -49,7 +57,8 @@ class CellGrid {
   std::vector<std::uint32_t> start_;  // start_[c] .. start_[c+1]: points of cell c
   std::vector<std::uint32_t> index_;  // point indices in cell order
   std::array<std::vector<double>, D> xs_;  // positions in cell order
-  std::vector<std::uint32_t> cell_of_;  // scratch
+  std::vector<std::uint32_t> cell_of_;  // the cell of each point
+  mutable std::vector<double> max_, pass_;  // max_within's scratch, kept: fresh ones cost page faults
 };
 
 template <int D>
@@ -98,6 +107,37 @@ void CellGrid<D>::build(const std::array<std::vector<double>, D>& x, std::size_t
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < count; ++k) xs_[d][k] = x[d][index_[k]];
   }
+}
+
+template <int D>
+void CellGrid<D>::max_within(const double* value, double radius, std::vector<double>& out) const {
+  const std::size_t ncell = cell_count(), count = index_.size();
+  std::vector<double>& cell_max = max_;
+  std::vector<double>& pass = pass_;
+  cell_max.assign(ncell, 0.0);
+  pass.resize(ncell);
+  for (std::size_t c = 0; c < ncell; ++c)
+    for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) cell_max[c] = std::max(cell_max[c], value[index_[k]]);
+  // Two points less than `radius` apart along an axis lie at most ceil(radius / cell) cells apart.
+  const long w = static_cast<long>(std::ceil(radius * inv_cell_));
+  std::size_t stride = 1;
+  for (int d = 0; d < D; ++d) {
+    const long len = dims_[d];
+#pragma omp parallel for schedule(static)
+    for (std::size_t c = 0; c < ncell; ++c) {
+      const long at = static_cast<long>(c / stride) % len;
+      const std::size_t base = c - static_cast<std::size_t>(at) * stride;
+      double m = 0.0;
+      for (long q = std::max(0L, at - w); q <= std::min(len - 1, at + w); ++q)
+        m = std::max(m, cell_max[base + static_cast<std::size_t>(q) * stride]);
+      pass[c] = m;
+    }
+    cell_max.swap(pass);
+    stride *= static_cast<std::size_t>(len);
+  }
+  out.resize(count);
+#pragma omp parallel for schedule(static)
+  for (std::size_t p = 0; p < count; ++p) out[p] = cell_max[cell_of_[p]];
 }
 
 template <int D>

@@ -45,9 +45,10 @@ class MassTrades {
  public:
   virtual ~MassTrades() = default;
   // Appends the shares of ghost e, an image of the real j through `across`, with every real
-  // within reach of it (h_max: the largest h of the reals), in the grid's order.
+  // within reach of it (reach_h: at least the h of every real that reaches e, as
+  // WideNeighbours::sweep_h), in the grid's order.
   virtual void image_shares(const Particles<D>& P, const CellGrid<D>& grid, const PairCache& cache, std::size_t e,
-                            std::uint32_t j, const Reflection<D>& across, double h_max,
+                            std::uint32_t j, const Reflection<D>& across, double reach_h,
                             std::vector<ImageShare<D>>& out) const = 0;
 };
 

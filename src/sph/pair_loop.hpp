@@ -53,7 +53,7 @@ inline void term_finish(const T& t, const SelfData<D>& s, const L& local) {
 template <int D, class K, class... Terms>
 struct PairLoop {
   // Evaluates dv/dt and du/dt of the real particles into a, dudt; stores dn/dt into P.dndt.
-  // Each i sweeps the grid out to support max(h_i, h_cap); the wide neighbours (h_j > h_cap)
+  // Each i sweeps the grid out to support wide.sweep_h(i); the wide neighbours (h_j > h_cap)
   // that reach i from further away come from `wide`. Only the particles of `active` are
   // evaluated; the others keep their rates.
   static constexpr bool with_mass = (exchanges_mass<Terms>() || ...);
@@ -125,7 +125,7 @@ struct PairLoop {
           split_unit -= s.inv_m * (unit_j * pr.gj + unit_i * pr.gi) * dx[split.axis];
         }
       };
-      grid.for_each_within(xi, K::support * std::max(s.h, wide.h_cap()), visit);
+      grid.for_each_within(xi, K::support * wide.sweep_h(i), visit);
       wide.for_each(i, [&](std::uint32_t j) {
         Vec<D> dx;
         double r2 = 0.0;

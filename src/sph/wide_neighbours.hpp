@@ -1,10 +1,15 @@
 #pragma once
-// Pairs the force loop's cell sweep would miss when it searches only out to 2 max(h_i, h_cap):
-// a particle j with a larger h (h_j > h_cap: the hot, rarefied core of a blast, a near-vacuum)
-// reaches further than i looks. Sweeping every particle out to 2 h_max instead makes all of
-// them pay for the few: in a 2D Sedov blast h_max ~ 3 h, i.e. ~10x the candidates.
-// So the few wide particles look outwards themselves and each i gets the list of wide j that
-// reach it from beyond its own sweep. The list is sorted, so the sums are reproducible.
+// How far the force loop's cell sweep looks from each particle, and the pairs it would miss.
+// A pair interacts within 2 max(h_i, h_j), so i must look out to 2 max(h_i, h_j) over every
+// j near it. Sweeping every particle out to 2 h_max makes all of them pay for the few: in a
+// 2D Sedov blast h_max ~ 3 h, i.e. ~10x the candidates. Two things keep the sweep tight:
+// - a cap: the few wide particles (h_j > h_cap: the hot, rarefied core of a blast, a
+//   near-vacuum) look outwards themselves, and each i gets the sorted list of wide j that
+//   reach it from beyond its own sweep (so the sums are reproducible);
+// - a local reach below the cap: i looks out to 2 max(h_i, H_i), H_i the largest h (capped)
+//   among the points binned within 2 h_cap of i's cell. Behind a shock, where h is a third
+//   of the air's ahead, sweeping out to 2 h_cap took 5-15x the candidates of i's own support
+//   (docs/performance.md, "The local reach").
 #include <algorithm>
 #include <cstdint>
 #include <utility>
@@ -24,6 +29,11 @@ class WideNeighbours {
 
   double h_cap() const { return h_cap_; }
   bool empty() const { return idx_.empty(); }
+  // The smoothing length point p (a real or a ghost) sweeps out to (times the support):
+  // max(h_p, H_p). Every point with h <= h_cap that reaches p lies within it.
+  double sweep_h(std::size_t p) const { return sweep_h_[p]; }
+  // Whether some point has h > h_cap (then sweep_h does not cover every pair of a ghost).
+  bool any_wide() const { return any_wide_; }
   // The wide neighbours of real particle i beyond its own sweep.
   template <class Fn>
   void for_each(std::size_t i, Fn&& fn) const {
@@ -38,8 +48,10 @@ class WideNeighbours {
 
  private:
   double h_cap_ = 0.0;
+  bool any_wide_ = false;
   std::vector<std::uint32_t> start_, idx_;
-  std::vector<double> h_;  // choose_cap's copy, kept: a fresh one every evaluation costs page faults
+  std::vector<double> sweep_h_;
+  std::vector<double> h_;  // choose_cap's and build's copy, kept: a fresh one every evaluation costs page faults
 };
 
 template <int D>
@@ -56,9 +68,19 @@ void WideNeighbours::build(const Particles<D>& P, const CellGrid<D>& grid, doubl
   h_cap_ = h_cap;
   start_.clear();
   idx_.clear();
+  if (grid.point_count() == P.size()) {
+    h_.resize(P.size());
+    for (std::size_t j = 0; j < P.size(); ++j) h_[j] = std::min(P.h[j], h_cap);
+    grid.max_within(h_.data(), support * h_cap, sweep_h_);
+    for (std::size_t p = 0; p < P.size(); ++p) sweep_h_[p] = std::max(P.h[p], sweep_h_[p]);
+  } else {  // a grid of other points: every particle sweeps out to the cap
+    sweep_h_.resize(P.size());
+    for (std::size_t p = 0; p < P.size(); ++p) sweep_h_[p] = std::max(P.h[p], h_cap);
+  }
   std::vector<std::uint32_t> wide;
   for (std::size_t j = 0; j < P.size(); ++j)
     if (P.h[j] > h_cap) wide.push_back(static_cast<std::uint32_t>(j));
+  any_wide_ = !wide.empty();
   if (wide.empty()) return;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (i, j)
 #pragma omp parallel
@@ -72,7 +94,7 @@ void WideNeighbours::build(const Particles<D>& P, const CellGrid<D>& grid, doubl
       const double reach = support * P.h[j];
       grid.for_each_within(xj, reach, [&](std::uint32_t i, const Vec<D>&, double r2) {
         if (i >= P.n_real || i == j) return;
-        const double own = support * std::max(P.h[i], h_cap);
+        const double own = support * sweep_h_[i];
         if (r2 >= own * own) mine.emplace_back(i, j);  // beyond i's own sweep
       });
     }

@@ -107,7 +107,7 @@ TEST(ImageExchangeReturn, MassAndEnergyTradedWithImagesAreConserved) {
   own.grow(P.size());
   const ImageTrades<2, K, Term> trades(std::get<0>(terms));
   ImageExchangeReturn ret;
-  ret.apply(P, grid, cache, mirrors, own, trades, r.a, r.dudt, r.dmdt);
+  ret.apply(P, grid, wide, cache, mirrors, own, trades, r.a, r.dudt, r.dmdt);
   const Rates after = totals(P, r);
   EXPECT_LT(std::abs(after.mass), 1e-13 * after.scale);
   const double energy_scale = after.scale * 5e5;  // |dm/dt| times a typical specific energy

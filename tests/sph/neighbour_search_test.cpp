@@ -163,6 +163,63 @@ TEST(NeighbourSearch, LongRowsAreWalkedInChunksWithoutLosingAHit) {
   }
 }
 
+// max_within: every point's value is at least the largest value within the radius of it,
+// including after the points were renumbered (a re-sort between evaluations), and well below
+// the global maximum away from the one large value. The same check fires when the radius
+// passed is too small for the distances it must cover.
+template <int D>
+std::size_t max_within_shortfalls(unsigned seed, double radius, double asked) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::size_t n = D == 2 ? 3000 : 400;
+  std::array<std::vector<double>, D> x;
+  std::vector<double> value(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    for (int d = 0; d < D; ++d) x[d].push_back(u(gen));
+    value[k] = k == 0 ? 5.0 : u(gen);
+  }
+  CellGrid<D> grid;
+  grid.build(x, n, 0.07);
+  // Renumber the points (reversed): the grid's cells must follow them.
+  std::vector<std::uint32_t> new_of_old(n);
+  for (std::size_t p = 0; p < n; ++p) new_of_old[p] = static_cast<std::uint32_t>(n - 1 - p);
+  grid.renumber(new_of_old);
+  std::array<std::vector<double>, D> xr;
+  std::vector<double> vr(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    for (int d = 0; d < D; ++d) xr[d].push_back(x[d][n - 1 - p]);
+    vr[p] = value[n - 1 - p];
+  }
+  std::vector<double> out;
+  grid.max_within(vr.data(), asked, out);
+  EXPECT_EQ(out.size(), n);
+  std::size_t short_of = 0, below_global = 0;
+  for (std::size_t p = 0; p < n; ++p) {
+    double expect = 0.0;
+    for (std::size_t q = 0; q < n; ++q) {
+      double r2 = 0.0;
+      for (int d = 0; d < D; ++d) r2 += (xr[d][p] - xr[d][q]) * (xr[d][p] - xr[d][q]);
+      if (r2 < radius * radius) expect = std::max(expect, vr[q]);
+    }
+    short_of += out[p] < expect;
+    below_global += out[p] < 5.0;
+  }
+  if (asked >= radius) {
+    EXPECT_GT(below_global, n / 2) << "the local maximum is the global one almost everywhere";
+  }
+  return short_of;
+}
+
+TEST(NeighbourSearch, MaxWithinCoversEveryPointWithinTheRadius) {
+  EXPECT_EQ(max_within_shortfalls<1>(5, 0.1, 0.1), 0u);
+  EXPECT_EQ(max_within_shortfalls<2>(6, 0.1, 0.1), 0u);
+  EXPECT_EQ(max_within_shortfalls<2>(7, 0.15, 0.15), 0u);
+}
+
+TEST(NeighbourSearch, MaxWithinWithTooSmallARadiusMissesPoints) {
+  EXPECT_GT(max_within_shortfalls<2>(6, 0.1, 0.03), 0u);
+}
+
 TEST(NeighbourSearch, NarrowPeriodicBoxGetsSeveralImages) {
   BoxDomain<2> box;
   box.lo = {0.0, 0.0};

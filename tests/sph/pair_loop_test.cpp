@@ -1,6 +1,7 @@
 // The force loop visits exactly the pairs with r < 2 max(h_i, h_j), also when a few particles
 // have a much larger h than the rest (found through WideNeighbours rather than by sweeping
-// everyone out to 2 h_max), each pair once per i.
+// everyone out to 2 h_max), and when half the box is compressed (h a third of the rest: those
+// particles sweep out to their local reach, not the cap), each pair once per i.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,7 +31,7 @@ struct Recorder {
 };
 
 template <int D>
-void check(unsigned seed, double wide_fraction) {
+void check(unsigned seed, double wide_fraction, bool compressed = false) {
   std::mt19937 gen(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Particles<D> P;
@@ -40,6 +41,7 @@ void check(unsigned seed, double wide_fraction) {
   for (std::size_t i = 0; i < n; ++i) {
     for (int d = 0; d < D; ++d) P.x[d][i] = u(gen);
     P.h[i] = (D == 1 ? 0.004 : 0.015) * (1.0 + 0.2 * u(gen)) * (u(gen) < wide_fraction ? 3.0 : 1.0);
+    if (compressed && P.x[0][i] < 0.5) P.h[i] /= 3.0;
     P.m[i] = P.n[i] = P.rho[i] = P.omega[i] = 1.0;
   }
   double hmax = *std::max_element(P.h.begin(), P.h.end());
@@ -59,7 +61,12 @@ void check(unsigned seed, double wide_fraction) {
   for (auto& ad : a) ad.resize(n);
   std::vector<double> dudt(n), dmdt;
   PairLoop<D, WendlandC6<D>, Recorder>::run(P, grid, cache, wide, a, dudt, dmdt, std::tuple<Recorder>{Recorder{&seen}});
+  // Pairs only the local reach finds (2 h_i <= r < 2 h_j from a particle that sweeps less
+  // than the cap): without them the test below could not tell the reach from the own support.
+  std::size_t beyond_own = 0, local = 0;
   for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_GE(wide.sweep_h(i), P.h[i]);
+    local += wide.sweep_h(i) < cap;
     std::vector<std::uint32_t> expect;
     for (std::size_t j = 0; j < n; ++j) {
       if (j == i) continue;
@@ -67,10 +74,15 @@ void check(unsigned seed, double wide_fraction) {
       for (int d = 0; d < D; ++d) r2 += (P.x[d][i] - P.x[d][j]) * (P.x[d][i] - P.x[d][j]);
       const double reach = 2.0 * std::max(P.h[i], P.h[j]);
       if (r2 < reach * reach) expect.push_back(static_cast<std::uint32_t>(j));
+      if (r2 < reach * reach && r2 >= 4.0 * P.h[i] * P.h[i] && wide.sweep_h(i) < cap) ++beyond_own;
     }
     std::vector<std::uint32_t> got = seen[i];
     std::sort(got.begin(), got.end());
     ASSERT_EQ(got, expect) << "particle " << i;
+  }
+  if (compressed) {
+    EXPECT_GT(local, n / 3);
+    EXPECT_GT(beyond_own, 0u);
   }
 }
 
@@ -82,6 +94,12 @@ TEST(PairLoop, VisitsExactlyThePairsWithinTwoMaxH) {
 TEST(PairLoop, WideParticlesAreFoundBeyondTheSweep) {
   check<1>(3, 0.03);
   check<2>(4, 0.03);
+}
+
+TEST(PairLoop, CompressedParticlesSweepTheirLocalReach) {
+  check<1>(5, 0.0, true);
+  check<2>(6, 0.0, true);
+  check<2>(7, 0.03, true);
 }
 
 }  // namespace
