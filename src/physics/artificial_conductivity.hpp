@@ -17,9 +17,8 @@ struct ArtificialConductivity {
 
   template <int D>
   void pair(const SelfData<D>& s, const PairData<D>& pr, const FieldView<D>& f, Accum<D>& acc) const {
-    const double rhobar = 0.5 * (s.rho + f.rho[pr.j]);
-    const double vsig_u = std::sqrt(std::abs(s.p - f.p[pr.j]) / rhobar);
-    acc.dudt += f.m[pr.j] / rhobar * kappa.pair_mean(s.i, pr.j, f) * (s.u - f.u[pr.j]) * vsig_u * (pr.gbar * pr.r);
+    const double vsig_u = std::sqrt(std::abs(s.p - f.p[pr.j]) * pr.inv_rhobar);
+    acc.dudt += f.m[pr.j] * pr.inv_rhobar * kappa.pair_mean(s.i, pr.j, f) * (s.u - f.u[pr.j]) * vsig_u * (pr.gbar * pr.r);
   }
 };
 

@@ -21,7 +21,7 @@ struct ArtificialViscosity {
     if (pr.vdx >= 0.0) return;
     const double w = pr.vdx * pr.inv_r;  // v_ij . xhat < 0
     const double vsig = 0.5 * (s.c + f.c[pr.j] - beta * w);  // Eq. (7)
-    const double k = f.m[pr.j] / (0.5 * (s.rho + f.rho[pr.j])) * alpha.pair_mean(s.i, pr.j, f) * vsig;
+    const double k = f.m[pr.j] * pr.inv_rhobar * alpha.pair_mean(s.i, pr.j, f) * vsig;
     acc.a += (k * w * pr.gbar) * pr.dx;                  // Eq. (6)
     acc.dudt -= 0.5 * k * w * w * (pr.gbar * pr.r);      // Eq. (8), first term; xhat . dx = r
   }

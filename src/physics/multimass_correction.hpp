@@ -39,13 +39,12 @@ struct MultimassCorrection {
     const double mj = f.m[pr.j];
     const double dm = s.m - mj;
     if (dm == 0.0 || pr.vdx >= 0.0) return;  // equal masses, or receding (Eq. 24)
-    const double rhobar = 0.5 * (s.rho + f.rho[pr.j]);
-    const double vsig = std::sqrt(std::abs(s.p - f.p[pr.j]) / rhobar);  // Eq. (24)
+    const double vsig = std::sqrt(std::abs(s.p - f.p[pr.j]) * pr.inv_rhobar);  // Eq. (24)
     if (vsig == 0.0) return;
     const double w = pr.vdx * pr.inv_r;
     const double cbar = 0.5 * (s.c + f.c[pr.j]);
     const double psi = w * w / (pr.vij.squaredNorm() + (eps_psi * vsig) * (eps_psi * vsig) + 1e-6 * cbar * cbar);  // Eq. (25)
-    const double Q = psi * (0.5 * (s.m + mj) / rhobar) * vsig * (pr.gbar * pr.r);  // xhat . gradbar W = gbar r
+    const double Q = psi * (0.5 * (s.m + mj) * pr.inv_rhobar) * vsig * (pr.gbar * pr.r);  // xhat . gradbar W = gbar r
     const double phi = Q * dm;                                                      // Eq. (23): mass into i
     Vec<D> vj;
     for (int d = 0; d < D; ++d) vj[d] = f.v[d][pr.j];

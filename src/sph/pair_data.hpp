@@ -36,6 +36,7 @@ struct PairData {
   double gi;    // grad_i W(r, h_i) = gi dx
   double gj;    // grad_i W(r, h_j) = gj dx
   double gbar;  // mean of the two: grad-bar W = gbar dx (Eqs. 6, 8)
+  double inv_rhobar;  // 1 / rhobar_ij = 2 / (rho_i + rho_j): one division for every dissipation term
 };
 
 // Sums a term adds into for particle i.
@@ -160,6 +161,7 @@ inline PairData<D> pair_data(const SelfData<D>& s, double gn_i, std::uint32_t j,
   pr.gi = gn_i * K::df_over_q(pr.r * s.ih);
   pr.gj = gn[j] * K::df_over_q(pr.r * ih[j]);
   pr.gbar = 0.5 * (pr.gi + pr.gj);
+  pr.inv_rhobar = 2.0 / (s.rho + view.rho[j]);
   return pr;
 }
 
