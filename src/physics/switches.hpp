@@ -65,26 +65,35 @@ struct Switches {
     if (!active) return;
     const double q = pr.r * s.ih;
     if (q >= K::support) return;  // only j inside the support of h_i
-    const double Vj = 1.0 / f.n[pr.j];
-    const Vec<D> g = pr.gi * pr.dx;  // grad_i W(h_i)
-    // x_j - x_i = -dx, v_j - v_i = -v_ij
-    l.Dv.noalias() -= (Vj * pr.vij) * g.transpose();
-    l.T.noalias() -= (Vj * pr.dx) * g.transpose();
-    if constexpr (Conductivity) l.Du += (Vj * (f.u[pr.j] - s.u)) * g;
-    if (q <= 1.0) l.vsig = std::max(l.vsig, 0.5 * (s.c + f.c[pr.j]) - std::min(0.0, pr.vdx * pr.inv_r));
+    // With x_j - x_i = -dx, v_j - v_i = -v_ij and grad_i W(h_i) = gi dx:
+    // D -= V_j gi v_ij dx^T, T -= V_j gi dx dx^T (symmetric: its lower half is filled in finish()).
+    const double Vg = pr.gi / f.n[pr.j];
+    const Vec<D> wdx = Vg * pr.dx;
+    for (int a = 0; a < D; ++a) {
+      for (int b = 0; b < D; ++b) l.Dv(a, b) -= pr.vij[a] * wdx[b];
+      for (int b = a; b < D; ++b) l.T(a, b) -= pr.dx[a] * wdx[b];
+    }
+    if constexpr (Conductivity) l.Du += (f.u[pr.j] - s.u) * wdx;
+    // Without branches: whether q <= 1 and the sign of div v_j follow the flow, not a pattern
+    // the branch predictor learns. The candidate is >= 0, so 0 leaves the maximum as it is.
+    const double cand = 0.5 * (s.c + f.c[pr.j]) - std::min(0.0, pr.vdx * pr.inv_r);
+    l.vsig = std::max(l.vsig, q <= 1.0 ? cand : 0.0);
     const double dj = f.divv[pr.j];
-    l.R += (dj > 0.0 ? 1.0 : (dj < 0.0 ? -1.0 : 0.0)) * s.wn * K::f(q);
+    l.R += static_cast<double>((dj > 0.0) - (dj < 0.0)) * s.wn * K::f(q);
   }
 
   void finish(const SelfData<D>& s, const Local& l) const {
     if (!active) return;
     const std::size_t i = s.i;
+    Mat T = l.T;
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < a; ++b) T(a, b) = T(b, a);
     Mat G;
-    const double det = l.T.determinant(), scale = std::pow(std::abs(l.T.trace()) / D, D);
+    const double det = T.determinant(), scale = std::pow(std::abs(T.trace()) / D, D);
     if (std::abs(det) > 1e-8 * scale)
-      G = l.Dv * l.T.inverse();
+      G = l.Dv * T.inverse();
     else
-      G = l.Dv / (l.T.trace() / D);  // too few neighbours for a full inverse: isotropic T
+      G = l.Dv / (T.trace() / D);  // too few neighbours for a full inverse: isotropic T
     const double divv = G.trace();
     const Mat S = 0.5 * (G + G.transpose()) - (divv / D) * Mat::Identity();
     out->divv[i] = divv;
@@ -94,9 +103,9 @@ struct Switches {
     if constexpr (Conductivity) {
       Vec<D> gu;
       if (std::abs(det) > 1e-8 * scale)
-        gu = (l.Du.transpose() * l.T.inverse()).transpose();
+        gu = (l.Du.transpose() * T.inverse()).transpose();
       else
-        gu = l.Du / (l.T.trace() / D);
+        gu = l.Du / (T.trace() / D);
       out->gradu[i] = gu.norm();
     }
   }
