@@ -12,6 +12,8 @@
 //   (docs/performance.md, "The local reach").
 #include <algorithm>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -68,15 +70,14 @@ void WideNeighbours::build(const Particles<D>& P, const CellGrid<D>& grid, doubl
   h_cap_ = h_cap;
   start_.clear();
   idx_.clear();
-  if (grid.point_count() == P.size()) {
-    h_.resize(P.size());
-    for (std::size_t j = 0; j < P.size(); ++j) h_[j] = std::min(P.h[j], h_cap);
-    grid.max_within(h_.data(), support * h_cap, sweep_h_);
-    for (std::size_t p = 0; p < P.size(); ++p) sweep_h_[p] = std::max(P.h[p], sweep_h_[p]);
-  } else {  // a grid of other points: every particle sweeps out to the cap
-    sweep_h_.resize(P.size());
-    for (std::size_t p = 0; p < P.size(); ++p) sweep_h_[p] = std::max(P.h[p], h_cap);
-  }
+  // The sweeps find only what the grid binned, so it must hold every entry.
+  if (grid.point_count() != P.size())
+    throw std::logic_error("WideNeighbours::build: the grid holds " + std::to_string(grid.point_count()) +
+                           " points, the particles " + std::to_string(P.size()));
+  h_.resize(P.size());
+  for (std::size_t j = 0; j < P.size(); ++j) h_[j] = std::min(P.h[j], h_cap);
+  grid.max_within(h_.data(), support * h_cap, sweep_h_);
+  for (std::size_t p = 0; p < P.size(); ++p) sweep_h_[p] = std::max(P.h[p], sweep_h_[p]);
   std::vector<std::uint32_t> wide;
   for (std::size_t j = 0; j < P.size(); ++j)
     if (P.h[j] > h_cap) wide.push_back(static_cast<std::uint32_t>(j));

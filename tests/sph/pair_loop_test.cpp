@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <vector>
 
 #include "sph/pair_loop.hpp"
@@ -100,6 +101,19 @@ TEST(PairLoop, CompressedParticlesSweepTheirLocalReach) {
   check<1>(5, 0.0, true);
   check<2>(6, 0.0, true);
   check<2>(7, 0.03, true);
+}
+
+TEST(PairLoop, TheReachRefusesAGridThatLacksEntries) {
+  Particles<2> P;
+  P.resize(3);
+  P.n_real = 3;
+  for (std::size_t i = 0; i < 3; ++i) P.x[0][i] = 0.1 * static_cast<double>(i), P.h[i] = 0.1;
+  CellGrid<2> grid;
+  grid.build(P.x, 2, 0.1);  // the third entry is not binned: no sweep could find it
+  WideNeighbours wide;
+  EXPECT_THROW(wide.build(P, grid, 2.0, 0.1), std::logic_error);
+  grid.build(P.x, 3, 0.1);
+  EXPECT_NO_THROW(wide.build(P, grid, 2.0, 0.1));
 }
 
 }  // namespace
