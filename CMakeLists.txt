@@ -28,6 +28,11 @@ find_package(VTK REQUIRED CONFIG
              PATHS /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk NO_DEFAULT_PATH)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# The loops over a particle's neighbours (the density solve's kernel sums, the pair loop's
+# geometry) vectorise only if std::sqrt need not set errno and if a comparison may be
+# evaluated in every lane: nothing here reads errno or traps floating-point exceptions.
+# Neither flag changes a computed value (no reassociation, no contraction).
+add_compile_options(-fno-math-errno -fno-trapping-math)
 if(BLASTSPH_NATIVE)
   add_compile_options(-march=native)
 endif()

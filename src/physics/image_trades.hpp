@@ -31,6 +31,10 @@ class ImageTrades final : public MassTrades<D> {
       if (i >= n || r2 == 0.0) return;
       const double reach = K::support * std::max(P.h[i], P.h[e]);
       if (r2 >= reach * reach) return;
+      // Most pairs trade nothing (equal masses, or receding): known before the pair's kernels.
+      double vdx = 0.0;
+      for (int d = 0; d < D; ++d) vdx += (P.v[d][i] - P.v[d][e]) * -d_ei[d];
+      if (!term_.may_trade(P.m[i], P.m[e], vdx)) return;
       // The pair as i's sum saw it.
       const SelfData<D> si = self_data(P, cache, i);
       const PairData<D> pr = pair_data<K>(si, gn[i], static_cast<std::uint32_t>(e), Vec<D>(-d_ei), r2, view, gn, ih);

@@ -37,8 +37,8 @@ struct MultimassCorrection {
   void pair(const SelfData<D>& s, const PairData<D>& pr, const FieldView<D>& f, Accum<D>& acc) const {
     if (f.no_mass && f.no_mass[pr.j]) return;  // a wall or buffer particle: its mass is not the fluid's to trade
     const double mj = f.m[pr.j];
+    if (!may_trade(s.m, mj, pr.vdx)) return;
     const double dm = s.m - mj;
-    if (dm == 0.0 || pr.vdx >= 0.0) return;  // equal masses, or receding (Eq. 24)
     const double vsig = std::sqrt(std::abs(s.p - f.p[pr.j]) * pr.inv_rhobar);  // Eq. (24)
     if (vsig == 0.0) return;
     const double w = pr.vdx * pr.inv_r;
@@ -50,6 +50,9 @@ struct MultimassCorrection {
     for (int d = 0; d < D; ++d) vj[d] = f.v[d][pr.j];
     receive(s, phi, vj, f.u[pr.j], acc);
   }
+
+  // Equal masses trade nothing, nor do receding pairs (Eq. 24).
+  bool may_trade(double m_i, double m_j, double vdx) const { return m_i != m_j && vdx < 0.0; }
 
   // What `phi` of mass into s (out of it when negative) from a partner of velocity v and
   // specific internal energy u brings along in this form. pair() uses it for its own

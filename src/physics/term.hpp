@@ -13,7 +13,10 @@
 //                       stores dm/dt), which also says what a trade brings along:
 //                         void receive(const SelfData&, double phi, const Vec& v, double u, Accum&) const
 //                       (phi of mass into i from a partner of velocity v and internal energy u;
-//                       the obstacle images' return uses it, physics/image_trades.hpp)
+//                       the obstacle images' return uses it, physics/image_trades.hpp), and
+//                         bool may_trade(double m_i, double m_j, double vdx) const
+//                       (false where pair() would trade nothing, from the masses and v_ij . x_ij
+//                       alone: the return skips those pairs before their kernel sums)
 // and, for any term, optional hooks around the loop, called once per evaluation:
 //   void prepare(const EvalContext&, Particles&)    before the loop
 //   void complete(const EvalContext&, Particles&)   after it (the switches update alpha, kappa)
@@ -47,6 +50,7 @@ concept MassExchangingTerm = PairTerm<T, D> && exchanges_mass<T>() &&
                              requires(const T& t, const SelfData<D>& s, double phi, const Vec<D>& v, double u,
                                       Accum<D>& a) {
                                { t.receive(s, phi, v, u, a) } -> std::same_as<void>;
+                               { t.may_trade(phi, phi, phi) } -> std::same_as<bool>;
                              };
 
 // Any term the loop accepts; a term that says it exchanges mass must say what a trade brings.

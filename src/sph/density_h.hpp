@@ -63,7 +63,8 @@ DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D
   {
     std::vector<double> rs;  // candidate distances, reused across the Newton steps
     std::vector<double> ws;  // and their weights, when entries are weighted
-    rs.reserve(256);
+    std::vector<double> wk, dk;  // W and dW/dh at each candidate (0 beyond the support)
+    for (auto* b : {&rs, &ws, &wk, &dk}) b->reserve(256);  // a few hundred candidates without reallocating
 #pragma omp for schedule(dynamic, 128)
     for (std::size_t k = 0; k < active.size(P.n_real); ++k) {
       const std::size_t i = active.at(k);
@@ -73,49 +74,65 @@ DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D
       double reach = 0.0;
       double n = 0.0, dndh = 0.0;
       int count = 0;
-      // Sums at the current h over the cached candidates.
+      // Sums at h over the cached candidates. The kernel is evaluated over all of them first,
+      // in a loop without branches the compiler vectorises, and summed after in the
+      // candidates' order, so the sums' bits do not depend on the vector width.
       auto sums = [&](double hh) {
-        n = dndh = 0.0;
-        count = 0;
         const KernelAt<K, D> kh(hh);
         const double rmax = K::support * hh;
-        for (std::size_t k = 0; k < rs.size(); ++k) {
-          const double r = rs[k];
-          if (r >= rmax) continue;
-          double w, dwdh;
-          kh.w_dwdh(r, w, dwdh);
+        const std::size_t m = rs.size();
+        wk.resize(m);
+        dk.resize(m);
+        const double* __restrict r = rs.data();
+        double* __restrict w = wk.data();
+        double* __restrict dwdh = dk.data();
+        for (std::size_t c = 0; c < m; ++c) kh.w_dwdh_within(r[c], rmax, w[c], dwdh[c]);
+        n = dndh = 0.0;
+        count = 0;
+        for (std::size_t c = 0; c < m; ++c) {
           double nu_j = 1.0;
-          if constexpr (Weighted) nu_j = ws[k];
-          n += nu_j * w;
-          dndh += nu_j * dwdh;
-          ++count;
+          if constexpr (Weighted) nu_j = ws[c];
+          n += nu_j * w[c];
+          dndh += nu_j * dwdh[c];
+          count += r[c] < rmax;
         }
       };
-      // Gathers candidates out to 2h(1 + skin) and sums at h in the same sweep: with a good
-      // prediction the first sweep is the only one.
+      // Gathers the candidates out to 2h(1 + skin) and sums at h: with a good prediction the
+      // first gathering is the only one. In 2D and 3D the sums follow as a pass of their own
+      // (vectorised); in 1D, with its ten or so candidates, that pass would start by loading
+      // as vectors what the gathering has just stored one by one, and wait for the stores
+      // (docs/performance.md, "The neighbours in a batch"), so 1D sums as it gathers.
       auto gather = [&](double hh) {
         reach = K::support * hh * (1.0 + prm_.search_skin);
         rs.clear();
         ws.clear();
-        n = dndh = 0.0;
-        count = 0;
-        const KernelAt<K, D> kh(hh);
-        const double r2max = (K::support * hh) * (K::support * hh);
-        grid.for_each_within(xi, reach, [&](std::uint32_t j, const Vec<D>&, double r2) {
-          const double r = std::sqrt(r2);
-          rs.push_back(r);
-          double nu_j = 1.0;
-          if constexpr (Weighted) {
-            nu_j = nu[j];
-            ws.push_back(nu_j);
-          }
-          if (r2 >= r2max) return;
-          double w, dwdh;
-          kh.w_dwdh(r, w, dwdh);
-          n += nu_j * w;
-          dndh += nu_j * dwdh;
-          ++count;
-        });
+        if constexpr (D == 1) {
+          n = dndh = 0.0;
+          count = 0;
+          const KernelAt<K, D> kh(hh);
+          const double r2max = (K::support * hh) * (K::support * hh);
+          grid.for_each_within(xi, reach, [&](std::uint32_t j, const Vec<D>&, double r2) {
+            const double r = std::sqrt(r2);
+            rs.push_back(r);
+            double nu_j = 1.0;
+            if constexpr (Weighted) {
+              nu_j = nu[j];
+              ws.push_back(nu_j);
+            }
+            if (r2 >= r2max) return;
+            double w, dwdh;
+            kh.w_dwdh(r, w, dwdh);
+            n += nu_j * w;
+            dndh += nu_j * dwdh;
+            ++count;
+          });
+        } else {
+          grid.for_each_within(xi, reach, [&](std::uint32_t j, const Vec<D>&, double r2) {
+            rs.push_back(std::sqrt(r2));
+            if constexpr (Weighted) ws.push_back(nu[j]);
+          });
+          sums(hh);
+        }
       };
       gather(h);
 

@@ -2,6 +2,7 @@
 // Kernel evaluation shared by every kernel shape K (a struct with sigma, f(q), df_over_q(q)).
 // W(r,h) = sigma h^-D f(q), grad_i W = sigma h^-(D+2) (f'(q)/q) (x_i - x_j),
 // dW/dh = -sigma h^-(D+1) (D f + q f').
+#include <algorithm>
 #include <cmath>
 
 #include "sph/kernel_cubic_spline.hpp"
@@ -46,7 +47,25 @@ struct KernelAt {
     w = wn * f;
     dwdh = -wn * ih * (D * f + q * q * dfq);
   }
+  // The same, 0 at r >= rmax (the support), without a branch: a loop over candidates then
+  // vectorises. The polynomial is read at q <= 2 only and its values there are multiplied by
+  // 1 or 0, which the compiler may compute for every lane (a select of a product it may not,
+  // as the product could trap).
+  void w_dwdh_within(double r, double rmax, double& w, double& dwdh) const {
+    const double q = std::min(r, rmax) * ih;
+    double f, dfq;
+    K::f_dfq_inside(q, f, dfq);
+    const double inside = static_cast<double>(r < rmax);
+    w = (wn * f) * inside + 0.0;  // + 0: a masked -0 becomes the scalar form's +0
+    dwdh = (-wn * ih * (D * f + q * q * dfq)) * inside + 0.0;
+  }
 };
+
+// f'(q)/q, 0 at q >= support, without a branch (as KernelAt::w_dwdh_within).
+template <class K>
+inline double df_over_q_within(double q) {
+  return K::df_over_q_inside(std::min(q, K::support)) * static_cast<double>(q < K::support) + 0.0;
+}
 
 template <class K, int D>
 struct KernelEval {

@@ -40,6 +40,10 @@ struct CubicSpline {
     f_out = f(q);
     dfq_out = df_over_q(q);
   }
+  // For q <= 2; the pieces keep their tests (this kernel is the comparison option, not the
+  // one the vectorised loops are tuned for).
+  static constexpr double df_over_q_inside(double q) { return df_over_q(q); }
+  static constexpr void f_dfq_inside(double q, double& f_out, double& dfq_out) { f_dfq(q, f_out, dfq_out); }
 };
 
 }  // namespace bsph

@@ -40,6 +40,14 @@ struct WendlandC6 {
     return -5.5 * t7 * ((16.0 * x + 7.0) * x + 1.0);
   }
 
+  // f'(q)/q for q <= 2 only, without the test (see f_dfq_inside).
+  static constexpr double df_over_q_inside(double q) {
+    const double x = 0.5 * q;
+    const double t = 1.0 - x;
+    const double t2 = t * t, t4 = t2 * t2, t7 = t4 * t2 * t;
+    return -5.5 * t7 * ((16.0 * x + 7.0) * x + 1.0);
+  }
+
   // f and f'/q together, sharing (1-x)^7.
   static constexpr void f_dfq(double q, double& f, double& dfq) {
     const double x = 0.5 * q;
@@ -47,6 +55,15 @@ struct WendlandC6 {
       f = dfq = 0.0;
       return;
     }
+    const double t = 1.0 - x;
+    const double t2 = t * t, t4 = t2 * t2, t7 = t4 * t2 * t;
+    f = t7 * t * (((32.0 * x + 25.0) * x + 8.0) * x + 1.0);
+    dfq = -5.5 * t7 * ((16.0 * x + 7.0) * x + 1.0);
+  }
+  // The same for q <= 2 only, without the test: callers that mask the result themselves
+  // (sph/kernel.hpp) leave the loop around it free of branches, so it vectorises.
+  static constexpr void f_dfq_inside(double q, double& f, double& dfq) {
+    const double x = 0.5 * q;
     const double t = 1.0 - x;
     const double t2 = t * t, t4 = t2 * t2, t7 = t4 * t2 * t;
     f = t7 * t * (((32.0 * x + 25.0) * x + 8.0) * x + 1.0);

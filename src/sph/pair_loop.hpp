@@ -15,6 +15,7 @@
 #include "sph/active_set.hpp"
 #include "sph/cell_grid.hpp"
 #include "sph/kernel.hpp"
+#include "sph/pair_batch.hpp"
 #include "sph/pair_data.hpp"
 #include "sph/particles.hpp"
 #include "sph/vec.hpp"
@@ -57,6 +58,11 @@ struct PairLoop {
   // that reach i from further away come from `wide`. Only the particles of `active` are
   // evaluated; the others keep their rates.
   static constexpr bool with_mass = (exchanges_mass<Terms>() || ...);
+  // 2D and 3D gather each particle's pairs into a batch first (sph/pair_batch.hpp). In 1D a
+  // particle has a handful of neighbours in one contiguous run, and the batch's stores and
+  // reloads cost more than its vectorised pass gains (docs/performance.md, "The neighbours
+  // in a batch"): there each pair goes to the terms as the sweep finds it.
+  static constexpr bool batched = D >= 2;
 
   static void run(Particles<D>& P, const CellGrid<D>& grid, const PairCache& cache, const WideNeighbours& wide,
                   std::array<std::vector<double>, D>& a, std::vector<double>& dudt, std::vector<double>& dmdt,
@@ -82,7 +88,10 @@ struct PairLoop {
     const double* __restrict weight = weights.weight;
     const Particles<D>& Q = P;
     constexpr auto all = std::index_sequence_for<Terms...>{};
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel
+    {
+    PairBatch<D> batch;  // unused in 1D
+#pragma omp for schedule(dynamic, 256)
     for (std::size_t k = 0; k < active.size(Q.n_real); ++k) {
       const std::size_t i = active.at(k);
       const SelfData<D> s = self_data(Q, cache, i);
@@ -94,12 +103,9 @@ struct PairLoop {
       double split_a = 0.0, split_unit = 0.0;
       const double unit_i = split.mask ? 1.0 / (s.n * s.n * Q.omega[i]) : 0.0;  // V^2 / Omega at p = 1
       std::tuple<typename detail::LocalOf<Terms>::type...> locals{};
-      auto visit = [&](std::uint32_t j, const Vec<D>& dx, double r2) {
-        if (j == i || r2 == 0.0) return;
-        const double hj = hh[j];
-        const double reach_j2 = (K::support * hj) * (K::support * hj);
-        if (r2 >= reach_i2 && r2 >= reach_j2) return;
-        const PairData<D> pr = pair_data<K>(s, gn_i, j, dx, r2, view, gn, ih);
+      // The terms for one interacting pair.
+      auto apply = [&](const PairData<D>& pr) {
+        const std::uint32_t j = pr.j;
         const double a_before = acc.a[split.axis];
         bool weighted = false;
         if constexpr (Weighted) weighted = weight[j] != 1.0;
@@ -122,19 +128,40 @@ struct PairLoop {
         if (split.mask && split.mask[j]) {
           split_a += acc.a[split.axis] - a_before;
           const double unit_j = 1.0 / (view.n[j] * view.n[j] * Q.omega[j]);
-          split_unit -= s.inv_m * (unit_j * pr.gj + unit_i * pr.gi) * dx[split.axis];
+          split_unit -= s.inv_m * (unit_j * pr.gj + unit_i * pr.gi) * pr.dx[split.axis];
         }
       };
-      grid.for_each_within(xi, K::support * wide.sweep_h(i), visit);
-      wide.for_each(i, [&](std::uint32_t j) {
-        Vec<D> dx;
-        double r2 = 0.0;
-        for (int d = 0; d < D; ++d) {
-          dx[d] = xi[d] - Q.x[d][j];
-          r2 += dx[d] * dx[d];
-        }
-        visit(j, dx, r2);
-      });
+      auto each_candidate = [&](auto&& fn) {
+        grid.for_each_within(xi, K::support * wide.sweep_h(i), fn);
+        wide.for_each(i, [&](std::uint32_t j) {
+          Vec<D> dx;
+          double r2 = 0.0;
+          for (int d = 0; d < D; ++d) {
+            dx[d] = xi[d] - Q.x[d][j];
+            r2 += dx[d] * dx[d];
+          }
+          fn(j, dx, r2);
+        });
+      };
+      if constexpr (batched) {
+        // The neighbours first (grid order, then the wide ones), the terms after.
+        batch.clear();
+        each_candidate([&](std::uint32_t j, const Vec<D>& dx, double r2) {
+          const double hj = hh[j];
+          const double reach_j2 = (K::support * hj) * (K::support * hj);
+          batch.push_if((j != i) & (r2 != 0.0) & ((r2 < reach_i2) | (r2 < reach_j2)), j, dx, r2);
+        });
+        batch.template geometry<K>(s, gn_i, view, gn, ih);
+        for (std::size_t m = 0; m < batch.size(); ++m) apply(batch.pair(m));
+      } else {
+        each_candidate([&](std::uint32_t j, const Vec<D>& dx, double r2) {
+          if (j == i || r2 == 0.0) return;
+          const double hj = hh[j];
+          const double reach_j2 = (K::support * hj) * (K::support * hj);
+          if (r2 >= reach_i2 && r2 >= reach_j2) return;
+          apply(pair_data<K>(s, gn_i, j, dx, r2, view, gn, ih));
+        });
+      }
       [&]<std::size_t... I>(std::index_sequence<I...>) {
         (detail::term_finish(std::get<I>(terms), s, std::get<I>(locals)), ...);
       }(all);
@@ -146,6 +173,7 @@ struct PairLoop {
         split.unit_p_a[i] = split_unit;
       }
       P.dndt[i] = acc.vgradw / Q.omega[i];
+    }
     }
   }
 };

@@ -10,8 +10,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "diagnostics/conservation.hpp"
+#include "physics/multimass_correction.hpp"
+#include "sph/pair_data.hpp"
 #include "support/stepper.hpp"
 
 namespace bsph {
@@ -147,6 +150,51 @@ TEST(Multimass, NotAssembledWhenAllMassesAreEqual) {
   // Equal densities on the shared lattice: every particle has the same mass.
   test::Stepper<2> st(two_material_box("[0.0, 0.0]", "conservative", 100.0));
   EXPECT_TRUE(st.derivatives().dmdt.empty());
+}
+
+
+// may_trade() lets the obstacle images' return skip pairs before their kernels: wherever it
+// says no, pair() trades nothing, and where it says yes some pairs do trade (so a may_trade
+// that said no everywhere would fail here).
+TEST(Multimass, MayTradeIsFalseOnlyWherePairTradesNothing) {
+  const MultimassCorrection<MultimassForm::Conservative> term;
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  constexpr int D = 2;
+  Particles<D> P;
+  P.resize(2);
+  P.n_real = 2;
+  std::size_t skipped = 0, traded = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    for (std::size_t k = 0; k < 2; ++k) {
+      for (int d = 0; d < D; ++d) P.x[d][k] = 0.01 * u(gen), P.v[d][k] = u(gen);
+      P.h[k] = 0.02;
+      P.m[k] = trial % 3 == 0 ? 1.0 : 1.0 + 0.5 * (u(gen) + 1.0);  // equal masses a third of the time
+      P.n[k] = 100.0;
+      P.rho[k] = P.m[k] * P.n[k];
+      P.p[k] = 1.0 + u(gen) + 1.0;
+      P.c[k] = 1.0;
+      P.omega[k] = 1.0;
+    }
+    PairCache cache;
+    fill_pair_cache<WendlandC6<D>, D>(P, cache);
+    const FieldView<D> view = field_view(P, cache);
+    const SelfData<D> s = self_data(P, cache, 0);
+    Vec<D> dx;
+    for (int d = 0; d < D; ++d) dx[d] = P.x[d][0] - P.x[d][1];
+    const PairData<D> pr =
+        pair_data<WendlandC6<D>>(s, cache.gn[0], 1, dx, dx.squaredNorm(), view, cache.gn.data(), cache.ih.data());
+    Accum<D> acc;
+    term.pair(s, pr, view, acc);
+    if (!term.may_trade(P.m[0], P.m[1], pr.vdx)) {
+      ++skipped;
+      EXPECT_EQ(acc.dmdt, 0.0) << "trial " << trial;
+    } else {
+      traded += acc.dmdt != 0.0;
+    }
+  }
+  EXPECT_GT(skipped, 500u);
+  EXPECT_GT(traded, 500u);
 }
 
 }  // namespace

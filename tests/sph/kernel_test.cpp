@@ -130,5 +130,44 @@ TEST(Kernel, StretchedLatticeSumsAreBiasedAtFewNeighbours) {
   EXPECT_NEAR(sum, 1.0045, 1e-4);
 }
 
+
+// The branch-free forms the vectorised loops use (the density solve's kernel sums, the pair
+// loop's gradients) give the scalar forms' values bit for bit inside the support and 0
+// beyond it.
+template <class K>
+void check_masked_forms() {
+  const KernelAt<K, 2> k(0.37);
+  const double rmax = K::support * 0.37;
+  for (int s = 0; s <= 300; ++s) {
+    const double r = 0.01 * s * rmax / 2.0;  // 0 to 1.5 supports
+    double w, dwdh, wm, dwdhm;
+    k.w_dwdh(r, w, dwdh);
+    k.w_dwdh_within(r, rmax, wm, dwdhm);
+    const double q = r * k.ih;
+    if (r < rmax) {
+      EXPECT_EQ(wm, w) << K::name << " r " << r;
+      EXPECT_EQ(dwdhm, dwdh) << K::name << " r " << r;
+      EXPECT_EQ(df_over_q_within<K>(q), K::df_over_q(q)) << K::name << " q " << q;
+    } else {
+      // +0, as the scalar forms give: not -0 (std::signbit tells them apart, == does not).
+      EXPECT_TRUE(wm == 0.0 && !std::signbit(wm)) << K::name << " r " << r;
+      EXPECT_TRUE(dwdhm == 0.0 && !std::signbit(dwdhm)) << K::name << " r " << r;
+      EXPECT_TRUE(df_over_q_within<K>(q) == 0.0 && !std::signbit(df_over_q_within<K>(q))) << K::name << " q " << q;
+    }
+  }
+}
+
+TEST(Kernel, MaskedFormsEqualTheScalarOnesAndVanishBeyondTheSupport) {
+  check_masked_forms<WendlandC6<2>>();
+  check_masked_forms<CubicSpline<2>>();
+  // What the masks are for: the Wendland polynomial itself does not vanish beyond q = 2.
+  EXPECT_NE(WendlandC6<2>::df_over_q_inside(2.5), 0.0);
+  double f, dfq;
+  WendlandC6<2>::f_dfq_inside(2.5, f, dfq);
+  EXPECT_NE(f, 0.0);
+  // And a mask alone would leave -0 where the polynomial is -0 at q = 2.
+  EXPECT_TRUE(std::signbit(WendlandC6<2>::df_over_q_inside(2.0) * 0.0));
+}
+
 }  // namespace
 }  // namespace bsph

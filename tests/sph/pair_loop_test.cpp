@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -114,6 +116,80 @@ TEST(PairLoop, TheReachRefusesAGridThatLacksEntries) {
   EXPECT_THROW(wide.build(P, grid, 2.0, 0.1), std::logic_error);
   grid.build(P.x, 3, 0.1);
   EXPECT_NO_THROW(wide.build(P, grid, 2.0, 0.1));
+}
+
+
+// Bit for bit, as the pair loop's terms see it.
+template <int D>
+bool same_pair(const PairData<D>& a, const PairData<D>& b) {
+  auto eq = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  bool same = a.j == b.j && eq(a.r, b.r) && eq(a.inv_r, b.inv_r) && eq(a.vdx, b.vdx) && eq(a.gi, b.gi) &&
+              eq(a.gj, b.gj) && eq(a.gbar, b.gbar) && eq(a.inv_rhobar, b.inv_rhobar);
+  for (int d = 0; d < D; ++d) same = same && eq(a.dx[d], b.dx[d]) && eq(a.vij[d], b.vij[d]);
+  return same;
+}
+
+// The batch the loop gathers each particle's neighbours into gives the terms the same
+// PairData as pair_data(), pair by pair, and keeps exactly the pairs pushed with keep = true.
+TEST(PairBatch, GivesThePairDataOfPairData) {
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  constexpr int D = 2;
+  using K = WendlandC6<D>;
+  Particles<D> P;
+  const std::size_t n = 300;
+  P.resize(n);
+  P.n_real = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < D; ++d) P.x[d][i] = u(gen), P.v[d][i] = u(gen) - 0.5;
+    P.h[i] = 0.05 * (1.0 + u(gen));
+    P.m[i] = P.omega[i] = 1.0;
+    P.n[i] = 100.0 * (1.0 + u(gen));
+    P.rho[i] = P.m[i] * P.n[i];
+  }
+  PairCache cache;
+  fill_pair_cache<K, D>(P, cache);
+  const FieldView<D> view = field_view(P, cache);
+  PairBatch<D> batch;
+  std::size_t pairs = 0, outside_own = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const SelfData<D> s = self_data(P, cache, i);
+    batch.clear();
+    std::vector<std::uint32_t> kept;
+    for (std::uint32_t j = 0; j < n; ++j) {
+      Vec<D> dx;
+      double r2 = 0.0;
+      for (int d = 0; d < D; ++d) dx[d] = P.x[d][i] - P.x[d][j], r2 += dx[d] * dx[d];
+      const bool keep = j != i && r2 < 4.0 * std::max(P.h[i], P.h[j]) * std::max(P.h[i], P.h[j]);
+      batch.push_if(keep, j, dx, r2);
+      if (keep) kept.push_back(j);
+    }
+    batch.geometry<K>(s, cache.gn[i], view, cache.gn.data(), cache.ih.data());
+    ASSERT_EQ(batch.size(), kept.size());
+    for (std::size_t m = 0; m < batch.size(); ++m) {
+      const PairData<D> got = batch.pair(m);
+      const std::uint32_t j = kept[m];
+      Vec<D> dx;
+      double r2 = 0.0;
+      for (int d = 0; d < D; ++d) dx[d] = P.x[d][i] - P.x[d][j], r2 += dx[d] * dx[d];
+      const PairData<D> expect = pair_data<K>(s, cache.gn[i], j, dx, r2, view, cache.gn.data(), cache.ih.data());
+      ASSERT_TRUE(same_pair(got, expect)) << "pair " << i << ", " << j << ": gi " << got.gi << " / " << expect.gi
+                                          << ", gj " << got.gj << " / " << expect.gj << ", vdx " << got.vdx << " / "
+                                          << expect.vdx << ", r " << got.r << " / " << expect.r;
+      outside_own += got.gi == 0.0;  // beyond 2 h_i: only the mask gives gi = 0
+      ++pairs;
+    }
+  }
+  EXPECT_GT(pairs, 10 * n);
+  EXPECT_GT(outside_own, 0u);
+  // The comparison tells pairs apart: the same pair with one velocity changed in its last bit.
+  const SelfData<D> s = self_data(P, cache, 0);
+  Vec<D> dx;
+  for (int d = 0; d < D; ++d) dx[d] = P.x[d][0] - P.x[d][1];
+  const PairData<D> a = pair_data<K>(s, cache.gn[0], 1, dx, dx.squaredNorm(), view, cache.gn.data(), cache.ih.data());
+  P.v[0][1] = std::nextafter(P.v[0][1], 1.0);
+  const PairData<D> b = pair_data<K>(s, cache.gn[0], 1, dx, dx.squaredNorm(), view, cache.gn.data(), cache.ih.data());
+  EXPECT_FALSE(same_pair(a, b));
 }
 
 }  // namespace
