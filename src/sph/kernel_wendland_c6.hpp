@@ -31,37 +31,26 @@ struct WendlandC6 {
   }
 
   // f'(q)/q: finite at q = 0, so the gradient needs no division by r.
-  // d/dx[(1-x)^8 (32x^3+25x^2+8x+1)] = -22 x (1-x)^7 (16x^2+7x+1), and d/dq = d/dx / 2.
-  static constexpr double df_over_q(double q) {
-    const double x = 0.5 * q;
-    if (x >= 1.0) return 0.0;
-    const double t = 1.0 - x;
-    const double t2 = t * t, t4 = t2 * t2, t7 = t4 * t2 * t;
-    return -5.5 * t7 * ((16.0 * x + 7.0) * x + 1.0);
+  static constexpr double df_over_q(double q) { return 0.5 * q >= 1.0 ? 0.0 : df_over_q_inside(q); }
+
+  // f and f'/q together, sharing (1-x)^7.
+  static constexpr void f_dfq(double q, double& f, double& dfq) {
+    if (0.5 * q >= 1.0) {
+      f = dfq = 0.0;
+      return;
+    }
+    f_dfq_inside(q, f, dfq);
   }
 
-  // f'(q)/q for q <= 2 only, without the test (see f_dfq_inside).
+  // The same two for q <= 2 only, without the test: callers that mask the result themselves
+  // (sph/kernel.hpp) leave the loop around them free of branches, so it vectorises.
+  // d/dx[(1-x)^8 (32x^3+25x^2+8x+1)] = -22 x (1-x)^7 (16x^2+7x+1), and d/dq = d/dx / 2.
   static constexpr double df_over_q_inside(double q) {
     const double x = 0.5 * q;
     const double t = 1.0 - x;
     const double t2 = t * t, t4 = t2 * t2, t7 = t4 * t2 * t;
     return -5.5 * t7 * ((16.0 * x + 7.0) * x + 1.0);
   }
-
-  // f and f'/q together, sharing (1-x)^7.
-  static constexpr void f_dfq(double q, double& f, double& dfq) {
-    const double x = 0.5 * q;
-    if (x >= 1.0) {
-      f = dfq = 0.0;
-      return;
-    }
-    const double t = 1.0 - x;
-    const double t2 = t * t, t4 = t2 * t2, t7 = t4 * t2 * t;
-    f = t7 * t * (((32.0 * x + 25.0) * x + 8.0) * x + 1.0);
-    dfq = -5.5 * t7 * ((16.0 * x + 7.0) * x + 1.0);
-  }
-  // The same for q <= 2 only, without the test: callers that mask the result themselves
-  // (sph/kernel.hpp) leave the loop around it free of branches, so it vectorises.
   static constexpr void f_dfq_inside(double q, double& f, double& dfq) {
     const double x = 0.5 * q;
     const double t = 1.0 - x;
