@@ -35,6 +35,11 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_compile_options(-fno-math-errno -fno-trapping-math)
 if(BLASTSPH_NATIVE)
   add_compile_options(-march=native)
+else()
+  # The hot loops also run in AVX2 and AVX-512 copies where the CPU has them
+  # (sph/vector_isa.hpp): with no multiply and add contracted into an FMA, every copy computes
+  # the same bits. A native build has one copy and may contract.
+  add_compile_options(-ffp-contract=off)
 endif()
 
 add_subdirectory(src)

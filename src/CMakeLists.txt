@@ -13,6 +13,7 @@ add_library(blastsph_core STATIC
   diagnostics/riemann_exact.cpp
   diagnostics/sedov_exact.cpp
   diagnostics/two_shock_theory.cpp
+  sph/vector_isa.cpp
   sim/evaluator.cpp
   sim/glass_tile.cpp
   sim/initial_conditions.cpp

@@ -17,6 +17,7 @@
 #include "io/study.hpp"
 #include "sim/driver.hpp"
 #include "sim/simulation.hpp"
+#include "sph/vector_isa.hpp"
 
 namespace {
 
@@ -109,6 +110,11 @@ int main(int argc, char** argv) {
   run->add_option("--threads,-j", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   run->add_flag("--overwrite", overwrite, "Replace the files of an earlier run in the output directory");
   run->add_flag("--quiet,-q", quiet, "No progress display");
+  std::string isa_text = "auto";
+  run->add_option("--vector-isa", isa_text,
+                  "Instruction set of the hot loops: auto (the CPU's widest), baseline, avx2 or avx512; "
+                  "all give the same results (docs/performance.md, \"The hot loops in the CPU's vector width\")")
+      ->check(CLI::IsMember({"auto", "baseline", "avx2", "avx512"}));
 
   std::vector<double> resolutions;
   std::vector<std::string> variant_texts;
@@ -176,6 +182,13 @@ int main(int argc, char** argv) {
     fmt::print("{}: scene \"{}\" is valid: {}D, {} particles, end time {:g} s\n", scene_path, scene.info.name,
                scene.info.dimension, particles, scene.info.end_time);
     return 0;
+  }
+
+  try {
+    bsph::choose_vector_isa(isa_text == "auto" ? std::nullopt : std::optional(bsph::vector_isa_named(isa_text)));
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "blastsph: --vector-isa {}: {}\n", isa_text, e.what());
+    return exit_bad_input;
   }
 
   const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("out") / scene.info.name : std::filesystem::path(out_dir);

@@ -21,6 +21,7 @@
 #include "io/state_script.hpp"
 #include "io/vtk_series_writer.hpp"
 #include "sim/simulation.hpp"
+#include "sph/vector_isa.hpp"
 
 namespace bsph {
 namespace fs = std::filesystem;
@@ -120,6 +121,7 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
   summary["scene"] = {{"name", scene.info.name}, {"source", scene.source}, {"dimension", D}};
   summary["particles"] = sim->particles.n_real;
   summary["threads"] = omp_get_max_threads();
+  summary["vector_isa"] = vector_isa_name(vector_isa());
   std::optional<RunFailure> failure;
   try {
     driver.run();

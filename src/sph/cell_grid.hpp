@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sph/vec.hpp"
+#include "sph/vector_isa.hpp"
 
 namespace bsph {
 
@@ -24,7 +25,7 @@ class CellGrid {
   // Calls fn(j, dx, r2) for every binned point j with r2 = |x - x_j|^2 < radius^2, dx = x - x_j,
   // in a fixed order (cell order) so sums over neighbours are reproducible bit for bit.
   template <class Fn>
-  void for_each_within(const Vec<D>& x, double radius, Fn&& fn) const;
+  BSPH_INLINE void for_each_within(const Vec<D>& x, double radius, Fn&& fn) const;
 
   // Point indices in cell order.
   const std::vector<std::uint32_t>& order() const { return index_; }
@@ -142,11 +143,11 @@ void CellGrid<D>::max_within(const double* value, double radius, std::vector<dou
 
 template <int D>
 template <class Fn>
-void CellGrid<D>::for_each_within(const Vec<D>& x, double radius, Fn&& fn) const {
+inline void CellGrid<D>::for_each_within(const Vec<D>& x, double radius, Fn&& fn) const {
   const double r2max = radius * radius;
   // Sweeps one row of cells over the x range the sphere of the radius covers at that row's
   // distance from x (a disc, not the bounding square).
-  auto row = [&](std::size_t row_base, double gap2) {
+  auto row = [&](std::size_t row_base, double gap2) BSPH_INLINE {
     if (gap2 >= r2max) return;
     const double half = std::sqrt(r2max - gap2);
     const std::uint32_t k0 = start_[row_base + cell_coord(x[0] - half, 0)];

@@ -15,6 +15,7 @@
 #include "sph/density_h_stats.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
+#include "sph/vector_isa.hpp"
 
 namespace bsph {
 
@@ -59,8 +60,12 @@ DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D
   std::int64_t first_failure = -1;
   double hmax = 0.0;
 
-#pragma omp parallel reduction(+ : iters, ngb, regathers, failures) reduction(max : hmax)
-  {
+  // In the chosen instruction set's copy (sph/vector_isa.hpp). Each thread counts on its own
+  // and adds its counts in at the end: integer sums and a maximum, whatever the order.
+  parallel_region([&]() BSPH_INLINE {
+    std::uint64_t t_iters = 0, t_ngb = 0, t_regathers = 0;
+    std::size_t t_failures = 0;
+    double t_hmax = 0.0;
     std::vector<double> rs;  // candidate distances, reused across the Newton steps
     std::vector<double> ws;  // and their weights, when entries are weighted
     std::vector<double> wk, dk;  // W and dW/dh at each candidate (0 beyond the support)
@@ -77,7 +82,7 @@ DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D
       // Sums at h over the cached candidates. The kernel is evaluated over all of them first,
       // in a loop without branches the compiler vectorises, and summed after in the
       // candidates' order, so the sums' bits do not depend on the vector width.
-      auto sums = [&](double hh) {
+      auto sums = [&](double hh) BSPH_INLINE {
         const KernelAt<K, D> kh(hh);
         const double rmax = K::support * hh;
         const std::size_t m = rs.size();
@@ -102,7 +107,7 @@ DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D
       // (vectorised); in 1D, with its ten or so candidates, that pass would start by loading
       // as vectors what the gathering has just stored one by one, and wait for the stores
       // (docs/performance.md, "The neighbours in a batch"), so 1D sums as it gathers.
-      auto gather = [&](double hh) {
+      auto gather = [&](double hh) BSPH_INLINE {
         reach = K::support * hh * (1.0 + prm_.search_skin);
         rs.clear();
         ws.clear();
@@ -142,12 +147,12 @@ DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D
         if (it > 0) {
           if (K::support * h > reach) {
             gather(h);
-            ++regathers;
+            ++t_regathers;
           } else {
             sums(h);
           }
         }
-        ++iters;
+        ++t_iters;
         const double hD = pow_d<D>(h);
         const double F = n * hD - etaD;
         const double dF = (D * n / h + dndh) * hD;
@@ -172,7 +177,7 @@ DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D
         h = hnew;
       }
       if (!converged) {
-        ++failures;
+        ++t_failures;
 #pragma omp critical(density_h_failure)
         if (first_failure < 0 || static_cast<std::int64_t>(i) < first_failure) first_failure = static_cast<std::int64_t>(i);
       }
@@ -180,10 +185,18 @@ DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D
       P.n[i] = n;
       P.rho[i] = P.m[i] * n;
       P.omega[i] = 1.0 + h * dndh / (D * n);  // Eq. (5), number-density form
-      ngb += count;
-      hmax = std::max(hmax, h);
+      t_ngb += count;
+      t_hmax = std::max(t_hmax, h);
     }
-  }
+#pragma omp critical(density_h_counts)
+    {
+      iters += t_iters;
+      ngb += t_ngb;
+      regathers += t_regathers;
+      failures += t_failures;
+      hmax = std::max(hmax, t_hmax);
+    }
+  });
   return DensityHStats{iters, ngb, regathers, failures, first_failure, hmax};
 }
 

@@ -12,6 +12,7 @@
 #include "sph/kernel.hpp"
 #include "sph/pair_data.hpp"
 #include "sph/vec.hpp"
+#include "sph/vector_isa.hpp"
 
 namespace bsph {
 
@@ -24,7 +25,7 @@ class PairBatch {
   // Appends the pair if `keep`: written either way and counted only if kept, so the caller's
   // test is not a branch (which neighbours interact follows the flow, not a pattern the
   // branch predictor learns).
-  void push_if(bool keep, std::uint32_t j, const Vec<D>& dx, double r2) {
+  BSPH_INLINE void push_if(bool keep, std::uint32_t j, const Vec<D>& dx, double r2) {
     if (n_ == j_.size()) grow();
     j_[n_] = j;
     dx_[n_] = dx;

@@ -19,6 +19,7 @@
 #include "sph/pair_data.hpp"
 #include "sph/particles.hpp"
 #include "sph/vec.hpp"
+#include "sph/vector_isa.hpp"
 #include "sph/wide_neighbours.hpp"
 
 namespace bsph {
@@ -88,8 +89,8 @@ struct PairLoop {
     const double* __restrict weight = weights.weight;
     const Particles<D>& Q = P;
     constexpr auto all = std::index_sequence_for<Terms...>{};
-#pragma omp parallel
-    {
+    // In the chosen instruction set's copy (sph/vector_isa.hpp).
+    parallel_region([&]() BSPH_INLINE {
     PairBatch<D> batch;  // unused in 1D
 #pragma omp for schedule(dynamic, 256)
     for (std::size_t k = 0; k < active.size(Q.n_real); ++k) {
@@ -104,7 +105,7 @@ struct PairLoop {
       const double unit_i = split.mask ? 1.0 / (s.n * s.n * Q.omega[i]) : 0.0;  // V^2 / Omega at p = 1
       std::tuple<typename detail::LocalOf<Terms>::type...> locals{};
       // The terms for one interacting pair.
-      auto apply = [&](const PairData<D>& pr) {
+      auto apply = [&](const PairData<D>& pr) BSPH_INLINE {
         const std::uint32_t j = pr.j;
         const double a_before = acc.a[split.axis];
         bool weighted = false;
@@ -131,7 +132,7 @@ struct PairLoop {
           split_unit -= s.inv_m * (unit_j * pr.gj + unit_i * pr.gi) * pr.dx[split.axis];
         }
       };
-      auto each_candidate = [&](auto&& fn) {
+      auto each_candidate = [&](auto&& fn) BSPH_INLINE {
         grid.for_each_within(xi, K::support * wide.sweep_h(i), fn);
         wide.for_each(i, [&](std::uint32_t j) {
           Vec<D> dx;
@@ -174,7 +175,7 @@ struct PairLoop {
       }
       P.dndt[i] = acc.vgradw / Q.omega[i];
     }
-    }
+    });
   }
 };
 

@@ -1,14 +1,20 @@
 // The same scene and thread count give the same bits, and so do different thread counts
 // (every pair sum is gathered by one thread in cell order); a run repeated from its
 // scene.resolved.toml reproduces the original exactly. With both integrators; the leapfrog
-// also on the planar base case, whose open faces exchange particles between its steps.
+// also on the planar base case, whose open faces exchange particles between its steps. And
+// every instruction set's copy of the hot loops (sph/vector_isa.hpp) gives the same bits.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
+#include <cmath>
+
+#include <fmt/format.h>
+
 #include "io/run_directory.hpp"
 #include "io/scene_parser.hpp"
+#include "sph/vector_isa.hpp"
 #include "support/integrators.hpp"
 #include "support/temp_dir.hpp"
 
@@ -72,6 +78,66 @@ TEST_P(Determinism, OpenFacesGiveIdenticalSnapshotsOnAnyThreadCount) {
     ASSERT_FALSE(a.empty()) << f;
     EXPECT_EQ(a, slurp(dir / "t2" / f)) << f << ": 1 vs 2 threads";
   }
+}
+
+// The AVX2 and AVX-512 copies only widen vectors: no FMA, no reordered sum. On the trap
+// (obstacle images, multimass correction, switches, an open face) and on Sod 1D, each copy the
+// CPU has against the baseline. A density one ulp off in the baseline's scene changes the
+// snapshots, so the comparison sees a difference of that size.
+TEST(Determinism, EveryVectorIsaGivesIdenticalSnapshots) {
+  if (!BSPH_ISA_DISPATCH) GTEST_SKIP() << "a build for the host CPU has one copy of the hot loops";
+  test::TempDir dir("isa");
+  struct Case {
+    const char* scene;
+    std::vector<std::string> set;
+    const char* snapshot;
+  };
+  const std::vector<Case> cases{
+      {"cases/trap/aqueous_foam_trap.toml", {"resolution.spacing=8e-3", "scene.end_time=2e-4", "output.interval=1e-4"},
+       "particles_00002.vtp"},
+      {"cases/sod_1d.toml", {}, "particles_00004.vtp"}};
+  int compared = 0;
+  for (const Case& c : cases) {
+    const Scene scene = parse_scene_file(test::source_path(c.scene), c.set);
+    const std::string name = std::filesystem::path(c.scene).stem().string();
+    choose_vector_isa(VectorIsa::baseline);
+    run_scene(scene, {dir / (name + "_baseline"), 2, false, false});
+    const std::string base = slurp(dir / (name + "_baseline") / c.snapshot);
+    ASSERT_FALSE(base.empty()) << c.scene;
+    for (const VectorIsa isa : {VectorIsa::avx2, VectorIsa::avx512}) {
+      if (!cpu_has(isa)) continue;
+      choose_vector_isa(isa);
+      const std::string out = name + "_" + std::string(vector_isa_name(isa));
+      const auto summary = run_scene(scene, {dir / out, 2, false, false});
+      EXPECT_EQ(summary["vector_isa"], vector_isa_name(isa));
+      // EXPECT_TRUE, not EXPECT_EQ: a failure names the case instead of printing two snapshots.
+      EXPECT_TRUE(base == slurp(dir / out / c.snapshot)) << c.scene << ": " << vector_isa_name(isa) << " vs baseline";
+      ++compared;
+    }
+    choose_vector_isa(VectorIsa::baseline);
+    const Scene seen = parse_scene_file(test::source_path(c.scene));
+    std::vector<std::string> nudged = c.set;
+    const double rho = seen.regions.at(0).density;
+    nudged.push_back(fmt::format("region[0].density={:.17g}", std::nextafter(rho, 2.0 * rho)));
+    run_scene(parse_scene_file(test::source_path(c.scene), nudged), {dir / (name + "_ulp"), 2, false, false});
+    EXPECT_TRUE(base != slurp(dir / (name + "_ulp") / c.snapshot)) << c.scene << ": one ulp of density";
+  }
+  choose_vector_isa(std::nullopt);
+  if (compared == 0) GTEST_SKIP() << "this CPU has neither AVX2 nor AVX-512: only the baseline copy runs";
+}
+
+TEST(VectorIsa, NamesRoundTripAndUnknownNamesAreRefused) {
+  for (const VectorIsa isa : {VectorIsa::baseline, VectorIsa::avx2, VectorIsa::avx512})
+    EXPECT_EQ(vector_isa_named(vector_isa_name(isa)), isa);
+  EXPECT_THROW(vector_isa_named("sse9"), std::invalid_argument);
+  EXPECT_TRUE(cpu_has(VectorIsa::baseline));
+  if (!BSPH_ISA_DISPATCH) GTEST_SKIP() << "a build for the host CPU has one copy of the hot loops";
+  choose_vector_isa(VectorIsa::baseline);
+  EXPECT_EQ(vector_isa(), VectorIsa::baseline);
+  choose_vector_isa(std::nullopt);
+  EXPECT_EQ(vector_isa(), cpu_has(VectorIsa::avx512) ? VectorIsa::avx512
+                          : cpu_has(VectorIsa::avx2) ? VectorIsa::avx2
+                                                     : VectorIsa::baseline);
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, Determinism, testing::Values("predictor_corrector", "leapfrog"));

@@ -9,6 +9,7 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "sph/vector_isa.hpp"
 #include "support/scene_run.hpp"
 #include "support/temp_dir.hpp"
 
@@ -39,7 +40,7 @@ TEST(Cli, HelpExplainsEveryOption) {
   EXPECT_NE(top.output.find("check"), std::string::npos);
   const auto r = run("run --help");
   EXPECT_EQ(r.code, 0);
-  for (const char* opt : {"--out", "--set", "--threads", "--overwrite", "--quiet"})
+  for (const char* opt : {"--out", "--set", "--threads", "--overwrite", "--quiet", "--vector-isa"})
     EXPECT_NE(r.output.find(opt), std::string::npos) << opt;
 }
 
@@ -98,6 +99,24 @@ TEST(Cli, BadOverrideExitsWithTwo) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("--set region[1].density=-0.1: region[1].density: expected a number > 0"), std::string::npos)
       << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// An instruction set that is not one of the names is bad input, and so is one this CPU lacks
+// (shown where the CPU lacks one); nothing is written either way.
+TEST(Cli, UnknownOrMissingVectorIsaExitsWithTwo) {
+  test::TempDir dir("cli");
+  const auto out = dir / "never";
+  const std::string scene = test::source_path("cases/sod_1d.toml");
+  const auto r = run("run " + scene + " --out " + out.string() + " --vector-isa sse9");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--vector-isa: sse9 not in {auto,baseline,avx2,avx512}"), std::string::npos) << r.output;
+  for (const char* isa : {"avx2", "avx512"}) {
+    if (cpu_has(vector_isa_named(isa))) continue;
+    const auto m = run("run " + scene + " --out " + out.string() + " --vector-isa " + isa);
+    EXPECT_EQ(m.code, 2) << isa;
+    EXPECT_NE(m.output.find("this CPU does not have"), std::string::npos) << m.output;
+  }
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
