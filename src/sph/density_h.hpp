@@ -60,17 +60,13 @@ DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D
   std::int64_t first_failure = -1;
   double hmax = 0.0;
 
-  // In the chosen instruction set's copy (sph/vector_isa.hpp). Each thread counts on its own
-  // and adds its counts in at the end: integer sums and a maximum, whatever the order.
+  // In the chosen instruction set's copy (sph/vector_isa.hpp).
   parallel_region([&]() BSPH_INLINE {
-    std::uint64_t t_iters = 0, t_ngb = 0, t_regathers = 0;
-    std::size_t t_failures = 0;
-    double t_hmax = 0.0;
     std::vector<double> rs;  // candidate distances, reused across the Newton steps
     std::vector<double> ws;  // and their weights, when entries are weighted
     std::vector<double> wk, dk;  // W and dW/dh at each candidate (0 beyond the support)
     for (auto* b : {&rs, &ws, &wk, &dk}) b->reserve(256);  // a few hundred candidates without reallocating
-#pragma omp for schedule(dynamic, 128)
+#pragma omp for schedule(dynamic, 128) reduction(+ : iters, ngb, regathers, failures) reduction(max : hmax)
     for (std::size_t k = 0; k < active.size(P.n_real); ++k) {
       const std::size_t i = active.at(k);
       Vec<D> xi;
@@ -147,12 +143,12 @@ DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D
         if (it > 0) {
           if (K::support * h > reach) {
             gather(h);
-            ++t_regathers;
+            ++regathers;
           } else {
             sums(h);
           }
         }
-        ++t_iters;
+        ++iters;
         const double hD = pow_d<D>(h);
         const double F = n * hD - etaD;
         const double dF = (D * n / h + dndh) * hD;
@@ -177,7 +173,7 @@ DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D
         h = hnew;
       }
       if (!converged) {
-        ++t_failures;
+        ++failures;
 #pragma omp critical(density_h_failure)
         if (first_failure < 0 || static_cast<std::int64_t>(i) < first_failure) first_failure = static_cast<std::int64_t>(i);
       }
@@ -185,16 +181,8 @@ DensityHStats DensityHSolver<D, K>::solve_impl(Particles<D>& P, const CellGrid<D
       P.n[i] = n;
       P.rho[i] = P.m[i] * n;
       P.omega[i] = 1.0 + h * dndh / (D * n);  // Eq. (5), number-density form
-      t_ngb += count;
-      t_hmax = std::max(t_hmax, h);
-    }
-#pragma omp critical(density_h_counts)
-    {
-      iters += t_iters;
-      ngb += t_ngb;
-      regathers += t_regathers;
-      failures += t_failures;
-      hmax = std::max(hmax, t_hmax);
+      ngb += count;
+      hmax = std::max(hmax, h);
     }
   });
   return DensityHStats{iters, ngb, regathers, failures, first_failure, hmax};

@@ -44,8 +44,7 @@ struct KernelAt {
     const double q = r * ih;
     double f, dfq;
     K::f_dfq(q, f, dfq);
-    w = wn * f;
-    dwdh = -wn * ih * (D * f + q * q * dfq);
+    from_shape(q, f, dfq, w, dwdh);
   }
   // The same, 0 at r >= rmax (the support), without a branch: a loop over candidates then
   // vectorises. The polynomial is read at q <= 2 only and its values there are multiplied by
@@ -55,9 +54,17 @@ struct KernelAt {
     const double q = std::min(r, rmax) * ih;
     double f, dfq;
     K::f_dfq_inside(q, f, dfq);
+    from_shape(q, f, dfq, w, dwdh);
     const double inside = static_cast<double>(r < rmax);
-    w = (wn * f) * inside + 0.0;  // + 0: a masked -0 becomes the scalar form's +0
-    dwdh = (-wn * ih * (D * f + q * q * dfq)) * inside + 0.0;
+    w = w * inside + 0.0;  // + 0: a masked -0 becomes the scalar form's +0
+    dwdh = dwdh * inside + 0.0;
+  }
+
+ private:
+  // W and dW/dh from the shape f(q) and f'(q)/q.
+  void from_shape(double q, double f, double dfq, double& w, double& dwdh) const {
+    w = wn * f;
+    dwdh = -wn * ih * (D * f + q * q * dfq);
   }
 };
 
