@@ -49,6 +49,7 @@ target_link_libraries(blastsph_toml PUBLIC tomlplusplus::tomlplusplus fmt::fmt)
 # Scene files, writers and the run directory (VTK, toml++, JSON live here, not in the core).
 add_library(blastsph_io STATIC
   io/atomic_file.cpp
+  io/checkpoint_file.cpp
   io/diagnostics.cpp
   io/obstacle_loader.cpp
   io/progress_reporter.cpp

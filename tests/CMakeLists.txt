@@ -26,7 +26,8 @@ blastsph_test(integration_tests integration/sod_test.cpp integration/determinism
               integration/stability_test.cpp integration/interface_test.cpp
               integration/gauge_test.cpp integration/open_boundary_test.cpp integration/trap_test.cpp
               integration/individual_steps_test.cpp integration/glass_start_test.cpp
-              integration/detonation_test.cpp integration/axisymmetric_test.cpp integration/free_air_test.cpp)
+              integration/detonation_test.cpp integration/axisymmetric_test.cpp integration/free_air_test.cpp
+              integration/restart_test.cpp)
 add_dependencies(integration_tests blastsph)
 # Long studies: ctest label "long", left out of CI (scripts/test.sh); README says how to run them.
 add_executable(long_tests long/quiescent_trap_long_test.cpp)

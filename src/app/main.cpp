@@ -3,6 +3,7 @@
 // signal's number when SIGINT, SIGTERM or SIGHUP stopped it (130, 143, 129).
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,11 +30,11 @@ constexpr int exit_unstable = 3;
 // A run a signal stopped: what it kept, and the exit code 128 + the signal's number.
 int report_stopped(const bsph::StoppedRun& e, const std::filesystem::path& out) {
   fmt::print(stderr,
-             "blastsph: {} stopped the run after step {} at t = {:.6g} s; its state there is the last snapshot of {}, "
-             "and {} has status \"interrupted\" (a run cannot be continued from it yet: run it again, or with a "
-             "shorter scene.end_time)\n",
-             bsph::signal_name(e.signal), e.step, e.time, (out / "particles.pvd").string(),
-             (out / "summary.json").string());
+             "blastsph: {} stopped the run after step {} at t = {:.6g} s; its state there is the last snapshot of {} "
+             "and the checkpoint {}, and {} has status \"interrupted\"\n"
+             "blastsph: continue it with: blastsph run --restart {}\n",
+             bsph::signal_name(e.signal), e.step, e.time, (out / "particles.pvd").string(), e.checkpoint.string(),
+             (out / "summary.json").string(), out.string());
   return 128 + e.signal;
 }
 
@@ -91,8 +92,9 @@ int run_study_command(const std::string& scene_path, const std::vector<double>& 
     return exit_bad_input;
   } catch (const bsph::StoppedRun& e) {
     fmt::print(stderr, "blastsph: {} stopped the study at t = {:.6g} s of one of its runs (its files are whole, "
-                       "status \"interrupted\"); the runs after it were not started\n",
-               bsph::signal_name(e.signal), e.time);
+                       "status \"interrupted\", its state in {}); study.csv holds the rows so far, the runs after it "
+                       "were not started\n",
+               bsph::signal_name(e.signal), e.time, e.checkpoint.string());
     return 128 + e.signal;
   } catch (const std::exception& e) {
     fmt::print(stderr, "blastsph: error: {}\n", e.what());
@@ -120,14 +122,26 @@ int main(int argc, char** argv) {
   bool overwrite = false, quiet = false;
 
   auto* run = app.add_subcommand("run", "Run a scene and write its output directory");
-  run->add_option("scene", scene_path, "Scene file (TOML, see docs/scene-format.md)")->required();
-  run->add_option("--out,-o", out_dir, "Output directory (default: out/<scene name>)");
+  std::string restart_dir;
+  bool force = false;
+  run->add_option("scene", scene_path,
+                  "Scene file (TOML, see docs/scene-format.md); with --restart, optional (default: the checkpoint's "
+                  "own)");
+  auto* out_opt = run->add_option("--out,-o", out_dir, "Output directory (default: out/<scene name>)");
+  auto* restart_opt = run->add_option("--restart", restart_dir,
+                                      "Continue the run in this output directory from its checkpoint "
+                                      "(DIR/checkpoint/state.bin); its files are continued in place")
+                          ->excludes(out_opt);
+  run->add_flag("--force", force,
+                "With --restart: continue even from a checkpoint of another build, or with a changed scene")
+      ->needs(restart_opt);
   run->add_option("--set", overrides,
                   "Override a scene value by its dotted key, e.g. --set resolution.spacing=0.001 "
                   "--set region[1].density=0.125 (repeatable; validated like the file)")
       ->take_all();
   run->add_option("--threads,-j", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
-  run->add_flag("--overwrite", overwrite, "Replace the files of an earlier run in the output directory");
+  run->add_flag("--overwrite", overwrite, "Replace the files of an earlier run in the output directory")
+      ->excludes(restart_opt);
   run->add_flag("--quiet,-q", quiet, "No progress display");
   std::string isa_text = "auto";
   run->add_option("--vector-isa", isa_text,
@@ -170,9 +184,27 @@ int main(int argc, char** argv) {
   if (study->parsed()) return run_study_command(scene_path, resolutions, variant_texts, overrides, out_dir, threads,
                                                 repeats, overwrite, quiet);
 
+  if (run->parsed() && scene_path.empty() && restart_dir.empty()) {
+    fmt::print(stderr, "blastsph: a scene file is required (or, for run, --restart DIR)\nRun with --help for more "
+                       "information.\n");
+    return exit_bad_input;
+  }
+  // A restart reads its checkpoint first: without a scene file it continues the checkpoint's.
+  std::optional<bsph::Checkpoint> checkpoint;
+  if (run->parsed() && !restart_dir.empty()) {
+    try {
+      checkpoint = bsph::read_checkpoint(restart_dir);
+    } catch (const bsph::CheckpointError& e) {
+      fmt::print(stderr, "blastsph: --restart {}: {}\n", restart_dir, e.what());
+      return exit_bad_input;
+    }
+  }
+
   bsph::Scene scene;
   try {
-    scene = bsph::parse_scene_file(scene_path, overrides);
+    scene = checkpoint && scene_path.empty()
+                ? bsph::parse_scene_text(checkpoint->header.scene, checkpoint->header.source, overrides)
+                : bsph::parse_scene_file(scene_path, overrides);
   } catch (const bsph::SceneError& e) {
     print_scene_error(e);
     return exit_bad_input;
@@ -210,10 +242,14 @@ int main(int argc, char** argv) {
     return exit_bad_input;
   }
 
-  const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("out") / scene.info.name : std::filesystem::path(out_dir);
+  const std::filesystem::path out = !restart_dir.empty() ? std::filesystem::path(restart_dir)
+                                    : out_dir.empty()       ? std::filesystem::path("out") / scene.info.name
+                                                            : std::filesystem::path(out_dir);
   bsph::RunOptions opt{out, threads, overwrite, !quiet};
+  opt.restart = checkpoint ? &*checkpoint : nullptr;
+  opt.force = force;
   try {
-    bsph::check_output_dir(out, overwrite);
+    if (!checkpoint) bsph::check_output_dir(out, overwrite);
   } catch (const bsph::OutputDirError& e) {
     fmt::print(stderr, "blastsph: {}\n", e.what());
     return exit_bad_input;
@@ -228,6 +264,9 @@ int main(int argc, char** argv) {
     return exit_bad_input;
   } catch (const bsph::OutputDirError& e) {
     fmt::print(stderr, "blastsph: {}\n", e.what());
+    return exit_bad_input;
+  } catch (const bsph::CheckpointError& e) {
+    fmt::print(stderr, "blastsph: --restart {}: {}\n", restart_dir, e.what());
     return exit_bad_input;
   } catch (const bsph::StoppedRun& e) {
     return report_stopped(e, out);

@@ -37,6 +37,7 @@
 #include "sph/pair_data.hpp"
 #include "sph/particles.hpp"
 #include "sph/predictor_corrector.hpp"
+#include "sph/state_archive.hpp"
 #include "sph/wide_neighbours.hpp"
 
 namespace bsph {
@@ -76,6 +77,10 @@ class Boundary {
   virtual void refresh_images(Particles<D>&, GhostTable&) const {}
   virtual void after_forces(const Particles<D>&, Derivatives<D>&, const ForceStage<D>&) {}
   virtual void summarize(nlohmann::json&, std::vector<std::string>& /*report*/) const {}
+  // For a checkpoint, both ways (sph/state_archive.hpp): every member its construction does
+  // not fix, so that a restarted run goes on as this one would. Stateless boundaries keep
+  // the default.
+  virtual void persist(StateArchive&) {}
 };
 
 }  // namespace bsph

@@ -36,6 +36,10 @@ class BoxGhosts final : public Boundary<D> {
   // Throws std::runtime_error when a mirrored axis is narrower than `width`.
   void add_ghosts(Particles<D>& P, GhostTable& ghosts, const GhostRequest& req, EvalReport&) override;
   void refresh_images(Particles<D>& P, GhostTable& ghosts) const override;
+  void persist(StateArchive& ar) override {
+    ar.section("box faces");
+    ar(first_, flips_);
+  }
 
  private:
   void add_image(Particles<D>& P, GhostTable& ghosts, std::size_t from, int axis, double xnew, bool flip,

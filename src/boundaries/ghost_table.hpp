@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "sph/state_archive.hpp"
+
 namespace bsph {
 
 struct GhostTable {
@@ -22,6 +24,8 @@ struct GhostTable {
   // no mass (empty: all may).
   std::vector<double> weight;
   std::vector<std::uint8_t> no_mass;
+
+  void persist(StateArchive& ar) { ar(n_real, origin, face, weight, no_mass); }
 
   void reset(std::size_t reals) {
     n_real = reals;

@@ -46,6 +46,11 @@ class ObstacleMirrors final : public Boundary<2> {
                                         f.dudt, f.dmdt);
   }
   void summarize(nlohmann::json& summary, std::vector<std::string>& report) const override;
+  // The last evaluation's images (the cells between steps still list them).
+  void persist(StateArchive& ar) override {
+    ar.section("obstacle mirrors");
+    ar(first_image_, source_, normal_, count_, offset_);
+  }
 
   // Appends the images of the reals within `width` of an obstacle at the end of P. Their
   // state is set by refresh() once the reals' density and pressure are solved.

@@ -42,6 +42,10 @@ class ObstaclePutBack final : public Boundary<2> {
   std::size_t confine(Particles<2>& P, double time, bool step_end = false);
 
   std::uint64_t bounced() const { return bounced_; }
+  void persist(StateArchive& ar) override {
+    ar.section("obstacle put-back");
+    ar(bounced_, deepest_, first_, inside_most_, inside_steps_, first_inside_);
+  }
   double deepest() const { return deepest_; }  // the largest depth inside at which one was found (m)
   const Bounce& first_bounce() const { return first_; }
   // At the steps' final positions: the most inside at once, their sum over steps, the first.

@@ -135,6 +135,10 @@ class OpenBuffers final : public Boundary<D> {
   }
 
   const OpenBufferCounts& counts() const { return counts_; }
+  void persist(StateArchive& ar) override {
+    ar.section("open faces");
+    ar(next_id_, mass_, started_, t_, columns_, out_, p_ref_, v_ref_, v_face_, counts_);
+  }
   std::size_t buffer_particles() const {
     std::size_t count = out_.size();
     for (const auto& col : columns_) count += col.rows;

@@ -72,6 +72,7 @@ struct WallState {
   double rho = 0.0, n = 0.0, p = 0.0, u = 0.0, c = 0.0;
   Vec<D> v = Vec<D>::Zero();
   std::int32_t material = 0;
+  void persist(StateArchive& ar) { ar(rho, n, p, u, c, v, material); }
 };
 
 template <int D>
@@ -94,6 +95,12 @@ class SkewGradientWalls final : public Boundary<D> {  // made for D = 2 only: ob
   bool after_density(Particles<D>& P, GhostTable& ghosts, const CellGrid<D>& grid) override;
   bool reads_images() const override { return true; }  // the fluid's images across the box's faces
   void summarize(nlohmann::json& summary, std::vector<std::string>& report) const override;
+  // A dry wall particle keeps the state of its last update, so that state carries over.
+  void persist(StateArchive& ar) override {
+    ar.section("skew-gradient walls");
+    ar.expect(layer_.size(), "the number of wall and virtual particles");
+    ar(avg_, lo_, hi_, grad_, material_, state_, first_, dry_count_, fluid_);
+  }
 
   // Appends every wall and virtual particle, with the state of the last update, as
   // neighbour-only entries (the periodic faces image them like any particle).

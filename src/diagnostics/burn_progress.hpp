@@ -59,6 +59,12 @@ class BurnProgress final : public RunObserver<D> {
                                 "Rayleigh line of D, which a burn faster than D_CJ leaves behind its front"}};
   }
 
+  void persist(StateArchive& ar) override {
+    ar.section("burn progress");
+    ar.expect(charges_.size(), "the number of charges");
+    ar(state_);
+  }
+
  private:
   struct State {
     double mass0 = 0.0;  // at the start (the multimass correction moves mass across the charge's surface)

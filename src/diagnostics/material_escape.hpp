@@ -47,6 +47,11 @@ class MaterialEscape final : public RunObserver<D> {
   }
   std::vector<OutputFile> files() const override { return {{"escape.csv", csv()}}; }
 
+  void persist(StateArchive& ar) override {
+    ar.section("escape");
+    ar(initial_, time_, share_);
+  }
+
  private:
   std::size_t count(const Particles<D>& P, bool passed) const {
     std::size_t n = 0;

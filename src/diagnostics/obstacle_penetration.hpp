@@ -60,6 +60,11 @@ class ObstaclePenetration final : public RunObserver<D> {
                                    o["bounced"].get<long>(), o["bounced_deepest_m"].get<double>(), most));
   }
 
+  void persist(StateArchive& ar) override {
+    ar.section("obstacle penetration");
+    ar(seen, most, particle_steps, first_time, first_id, first_x);
+  }
+
   bool seen = false;
   std::size_t most = 0;                 // the largest count after any one step
   std::uint64_t particle_steps = 0;     // sum over steps of the count

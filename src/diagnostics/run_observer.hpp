@@ -12,6 +12,7 @@
 
 #include "sph/particle_fault.hpp"
 #include "sph/particles.hpp"
+#include "sph/state_archive.hpp"
 #include "sph/timestep.hpp"
 
 namespace bsph {
@@ -59,6 +60,9 @@ class RunObserver {
   // After the run (completed or failed): its keys of summary.json and lines of the report.
   virtual void summarize(nlohmann::json& /*summary*/, std::vector<std::string>& /*report*/) const {}
   virtual std::vector<OutputFile> files() const { return {}; }
+  // For a checkpoint, both ways (sph/state_archive.hpp): everything it gathered so far, so
+  // that a restarted run's summary and files equal an uninterrupted one's.
+  virtual void persist(StateArchive&) {}
 };
 
 }  // namespace bsph

@@ -61,6 +61,11 @@ class Stillness final : public RunObserver<D> {
   }
   std::vector<OutputFile> files() const override { return {{"stillness.csv", csv()}}; }
 
+  void persist(StateArchive& ar) override {
+    ar.section("stillness");
+    ar(late_time_, speed_, spread_, rows_);
+  }
+
  private:
   void record(const Particles<D>& P, double t, double dt) {
     const Totals<D> sums = totals(P);  // the mass and kinetic energy conservation reports

@@ -51,19 +51,25 @@ void AtomicPath::commit() {
 // words (errno) at the write, the fsync or the close that met it; the fsync makes sure the
 // data are on the disk before the rename puts the name on them.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
+  write_file_atomic(path, {content});
+}
+
+void write_file_atomic(const std::filesystem::path& path, std::initializer_list<std::string_view> pieces) {
   AtomicPath ap(path);
   const int fd = ::open(ap.temp().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) cannot_write(path, errno);
-  std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int err = n < 0 ? errno : EIO;
-      ::close(fd);
-      cannot_write(path, err);
+  for (const std::string_view content : pieces) {
+    std::size_t done = 0;
+    while (done < content.size()) {
+      const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        const int err = n < 0 ? errno : EIO;
+        ::close(fd);
+        cannot_write(path, err);
+      }
+      done += static_cast<std::size_t>(n);
     }
-    done += static_cast<std::size_t>(n);
   }
   if (::fsync(fd) != 0) {
     const int err = errno;

@@ -3,6 +3,7 @@
 // same directory and is renamed over the final name only once complete (rename(2) is atomic
 // within one file system).
 #include <filesystem>
+#include <initializer_list>
 #include <string_view>
 
 namespace bsph {
@@ -26,6 +27,8 @@ class AtomicPath {
 // Throws std::runtime_error "cannot write PATH: <the system's reason>" (a full disk: "No
 // space left on device") and leaves neither PATH changed nor a temporary file behind.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
+// The same for a content in pieces, written one after the other (no joined copy of a large one).
+void write_file_atomic(const std::filesystem::path& path, std::initializer_list<std::string_view> pieces);
 
 // The temporary file being written now, "" when none: a signal handler that ends the process
 // at once removes it (unlink(2) is safe there), so that only whole files remain.

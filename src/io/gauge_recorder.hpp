@@ -84,6 +84,12 @@ class GaugeRecorder final : public RunObserver<D> {
             {"kingery_bulmash.csv", std::move(b.fits_csv)}};
   }
 
+  void persist(StateArchive& ar) override {
+    ar.section("gauges");
+    ar.expect(gauges_.size(), "the number of gauges");
+    ar(charge_mass_, points_, times_, p_);
+  }
+
  private:
   BlastComparison blast() const {
     std::vector<GaugeBlast> list;

@@ -13,6 +13,7 @@
 #include <sys/resource.h>
 
 #include "io/atomic_file.hpp"
+#include "io/checkpoint_file.hpp"
 #include "io/diagnostics.hpp"
 #include "io/obstacle_loader.hpp"
 #include "io/progress_reporter.hpp"
@@ -39,6 +40,19 @@ bool is_run_file(const std::string& name) {
   const std::string base = std::regex_match(name, m, temp) ? m[1].str() : name;
   const auto& files = diagnostic_files();
   return std::find(files.begin(), files.end(), base) != files.end();
+}
+
+// An earlier run's files in `dir`, its checkpoint included (and nothing else there).
+void remove_run_files(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file() && is_run_file(e.path().filename().string())) fs::remove(e.path());
+  const fs::path saved = dir / "checkpoint";
+  std::error_code ec;
+  if (!fs::is_directory(saved, ec)) return;
+  static const std::regex ours(R"(state\.bin(\.tmp\.\d+)?)");
+  for (const auto& e : fs::directory_iterator(saved))
+    if (std::regex_match(e.path().filename().string(), ours)) fs::remove(e.path());
+  if (fs::is_empty(saved, ec)) fs::remove(saved, ec);
 }
 
 double cpu_seconds() {
@@ -95,6 +109,7 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_seconds();
   auto sim = assemble<D>(scene, obstacles);
+  const std::size_t initial_particles = sim->particles.n_real;  // a restart's store holds the checkpoint's
   for (const auto& note : sim->lattice) {
     std::string sp;
     for (double s : note.spacing) sp += fmt::format("{}{:.6g}", sp.empty() ? "" : " x ", s);
@@ -118,15 +133,47 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
   Driver<D> driver(sim->driver, sim->particles, *sim->evaluator);
   for (auto* o : observers) driver.add_observer(o);
 
+  // Checkpoints at the scene's [checkpoint] times and when a signal stops the run.
+  const std::string resolved = resolved_scene_toml(scene);
+  long checkpoints = 0;
+  StepInfo last_checkpoint;
+  std::string buffer;
+  driver.on_checkpoint([&](const StepInfo& at) {
+    StateArchive ar = StateArchive::saving(std::move(buffer));
+    driver.persist(ar);
+    write_checkpoint(opt.out, {build_id(), resolved, scene.source, D, at.time, at.step}, ar.bytes());
+    buffer = ar.release();
+    ++checkpoints;
+    last_checkpoint = at;
+  });
+  if (const Checkpoint* c = opt.restart) {
+    try {
+      StateArchive ar = StateArchive::loading(c->state);
+      driver.persist(ar);
+      if (!ar.at_end()) throw StateMismatch("it holds more state than this run has");
+    } catch (const StateMismatch& e) {
+      throw CheckpointError(fmt::format("{} does not fit this scene: {}", c->file.string(), e.what()));
+    }
+    // Only now that the state fits: the scene as it continues (changed only with --force).
+    write_file_atomic(opt.out / "scene.resolved.toml", resolved);
+    write_file_atomic(opt.out / "state.py", state_script(scene));
+    spdlog::info("continuing from {} at step {}, t = {:.9g} s", c->file.string(), c->header.step, c->header.time);
+  }
+
   json summary;
   summary["blastsph_version"] = BLASTSPH_VERSION;
   summary["scene"] = {{"name", scene.info.name}, {"source", scene.source}, {"dimension", D}};
-  summary["particles"] = sim->particles.n_real;
+  summary["particles"] = initial_particles;
   summary["threads"] = omp_get_max_threads();
   summary["vector_isa"] = vector_isa_name(vector_isa());
   std::optional<RunFailure> failure;
+  if (const Checkpoint* c = opt.restart)
+    summary["restarted_from"] = {{"checkpoint", "checkpoint/state.bin"}, {"time", c->header.time}, {"step", c->header.step}};
   try {
-    driver.run();
+    if (opt.restart)
+      driver.resume();
+    else
+      driver.run();
   } catch (const UnstableRun& e) {
     failure = e.failure;
   }
@@ -136,7 +183,13 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
   const auto& P = sim->particles;
 
   summary["status"] = failure ? "failed" : info.stopped_by ? "interrupted" : "completed";
-  if (info.stopped_by) summary["interrupted"] = {{"signal", info.stopped_by}, {"time", info.time}, {"step", info.step}};
+  const std::string continue_with = fmt::format("blastsph run --restart {}", opt.out.string());
+  if (info.stopped_by)
+    summary["interrupted"] = {{"signal", info.stopped_by},
+                              {"time", info.time},
+                              {"step", info.step},
+                              {"checkpoint", "checkpoint/state.bin"},
+                              {"continue", continue_with}};
   summary["end_time"] = scene.info.end_time;
   summary["time_reached"] = info.time;
   summary["particles_final"] = P.n_real;  // differs from particles where open faces exchange them
@@ -164,6 +217,11 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
     o->summarize(summary, observed);
     for (const OutputFile& f : o->files()) write_file_atomic(opt.out / f.name, f.content);
   }
+  if (checkpoints > 0)
+    observed.push_back(fmt::format("  checkpoint: {} (the last of {} written by this run, at step {}, t = {:.6g} s); "
+                                   "continue with {}",
+                                   checkpoint_file(opt.out).string(), checkpoints, last_checkpoint.step,
+                                   last_checkpoint.time, continue_with));
   if (report) {
     report->insert(report->end(), observed.begin(), observed.end());
     report->insert(report->end(), bounded.begin(), bounded.end());
@@ -189,7 +247,7 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
     f.fault.detail = describe_fault(*sim, *failure);
     throw UnstableRun(f);
   }
-  if (info.stopped_by) throw StoppedRun(info.stopped_by, info.time, info.step);
+  if (info.stopped_by) throw StoppedRun(info.stopped_by, info.time, info.step, checkpoint_file(opt.out));
   return summary;
 }
 
@@ -202,6 +260,7 @@ void check_output_dir(const fs::path& out, bool overwrite) {
   std::vector<std::string> ours;
   for (const auto& e : fs::directory_iterator(out, ec))
     if (is_run_file(e.path().filename().string())) ours.push_back(e.path().filename().string());
+  if (fs::exists(checkpoint_file(out), ec)) ours.push_back("checkpoint/state.bin");
   if (!ours.empty() && !overwrite)
     throw OutputDirError(fmt::format("{} already holds a run ({} and {} more files); choose another --out or pass "
                                      "--overwrite to replace that run's files",
@@ -209,7 +268,14 @@ void check_output_dir(const fs::path& out, bool overwrite) {
 }
 
 json run_scene(const Scene& scene, const RunOptions& opt, std::vector<std::string>* report) {
-  check_output_dir(opt.out, opt.overwrite);
+  if (const Checkpoint* c = opt.restart) {
+    if (c->header.dimension != scene.info.dimension)
+      throw CheckpointError(fmt::format("{} holds a {}D run; the scene is {}D", c->file.string(), c->header.dimension,
+                                        scene.info.dimension));
+    if (!opt.force) check_checkpoint_matches(*c, resolved_scene_toml(scene));
+  } else {
+    check_output_dir(opt.out, opt.overwrite);
+  }
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   // Obstacles first, in a scratch directory: bad geometry leaves no half-made run behind.
   std::optional<WallGeometry> obstacles;
@@ -226,10 +292,11 @@ json run_scene(const Scene& scene, const RunOptions& opt, std::vector<std::strin
     obstacles->source = (dest / "walls.txt").string();
   }
   fs::create_directories(opt.out);
-  for (const auto& e : fs::directory_iterator(opt.out))
-    if (is_run_file(e.path().filename().string())) fs::remove(e.path());
-  write_file_atomic(opt.out / "scene.resolved.toml", resolved_scene_toml(scene));
-  write_file_atomic(opt.out / "state.py", state_script(scene));
+  if (!opt.restart) {
+    remove_run_files(opt.out);
+    write_file_atomic(opt.out / "scene.resolved.toml", resolved_scene_toml(scene));
+    write_file_atomic(opt.out / "state.py", state_script(scene));
+  }
   switch (scene.info.dimension) {
     case 1: return run_d<1>(scene, opt, nullptr, report);
     case 2: return run_d<2>(scene, opt, obstacles ? &*obstacles : nullptr, report);

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/checkpoint_file.hpp"
 #include "sim/scene.hpp"
 
 namespace bsph {
@@ -17,6 +18,10 @@ struct RunOptions {
   int threads = 0;         // 0: OpenMP's default
   bool overwrite = false;  // replace an earlier run's files in `out`
   bool progress = true;
+  // Continue the run in `out` from this checkpoint (read_checkpoint(out)) instead of starting
+  // it; `force`: even when another build wrote it or the scene changed.
+  const Checkpoint* restart = nullptr;
+  bool force = false;
 };
 
 // The directory cannot be used (exists as a file, holds an earlier run without --overwrite).
@@ -28,17 +33,19 @@ class OutputDirError : public std::runtime_error {
 // A signal stopped the run after a whole step (sim/stop_request.hpp); its files are written.
 class StoppedRun : public std::runtime_error {
  public:
-  StoppedRun(int signal, double time, long step)
-      : std::runtime_error("stopped by a signal"), signal(signal), time(time), step(step) {}
+  StoppedRun(int signal, double time, long step, std::filesystem::path checkpoint)
+      : std::runtime_error("stopped by a signal"), signal(signal), time(time), step(step), checkpoint(std::move(checkpoint)) {}
   int signal;
   double time;
   long step;
+  std::filesystem::path checkpoint;  // where its state was saved (empty: it could not be)
 };
 
 // Checks that `out` may receive a run, before anything is created.
 void check_output_dir(const std::filesystem::path& out, bool overwrite);
 
-// Runs the scene and returns the summary (also in out/summary.json); `report`, if given,
+// Runs the scene (or continues it from opt.restart; a checkpoint that does not fit throws
+// CheckpointError before anything is written) and returns the summary (also in out/summary.json); `report`, if given,
 // receives the lines of the console report the run's pieces wrote. A run that goes unstable
 // throws UnstableRun after writing its summary (status "failed") and a snapshot of the
 // failing state with the faulty particle flagged (out/failure.vtp); one that a signal stops

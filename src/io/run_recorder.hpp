@@ -36,6 +36,11 @@ class RunRecorder final : public RunObserver<D> {
   void on_finish(const Particles<D>& P, const StepInfo&) override { final = totals(P); }
 
   void summarize(nlohmann::json& summary, std::vector<std::string>& report) const override;
+  void persist(StateArchive& ar) override {
+    ar.section("run record");
+    ar(min_rho, min_u, min_p, max_speed, max_rho, initial, final, dt_min, dt_max, limit_count, evaluations,
+       h_iterations, neighbours, solved, regathers, ghosts_last, reflected, steps);
+  }
 
   // Smallest density, internal energy and pressure any particle had at any step, and when;
   // the largest speed and density (how still a fluid at rest stays).

@@ -875,6 +875,16 @@ struct Parser {
     }
   }
 
+  void checkpoint_table(TableReader& root) {
+    auto t = root.table("checkpoint");
+    if (!t) return;
+    s.checkpoint.interval = t->number_or("interval", 0.0, Bound::positive());
+    s.checkpoint.wall_minutes = t->number_or("wall_minutes", 0.0, Bound::positive());
+    if (!t->has("interval") && !t->has("wall_minutes"))
+      t->missing("interval", "a time in s of simulated time between checkpoints (or `wall_minutes`, of wall-clock time, or both)");
+    t->finish();
+  }
+
   void reference_table(TableReader& root) {
     auto t = root.table("reference");
     if (!t) return;
@@ -1082,6 +1092,7 @@ Scene parse_table(toml::table& doc, const std::string& source, const std::vector
     p.stillness_table(root);
     p.blast_table(root);
     p.output_table(root);
+    p.checkpoint_table(root);
     p.reference_table(root);
     root.finish();
     p.individual_steps_checks();

@@ -139,6 +139,10 @@ std::string resolved_scene_toml(const Scene& s) {
     for (const auto& g : s.gauges) gauges.push_back(toml::table{{"name", g.name}, {"position", numbers(g.position)}});
     root.insert("gauge", std::move(gauges));
   }
+  if (s.blast.enabled)
+    root.insert("blast", toml::table{{"tnt_equivalent", toml::table{{"pressure", s.blast.tnt_pressure},
+                                                                    {"impulse", s.blast.tnt_impulse}}},
+                                     {"center", numbers(s.blast.center)}});
   if (s.inflow) {
     const InflowSpec& p = s.inflow->profile;
     toml::table t{{"material", s.inflow->material}, {"p0", p.p0}, {"rho0", p.rho0}, {"depth", s.inflow->depth_supports}};
@@ -185,6 +189,12 @@ std::string resolved_scene_toml(const Scene& s) {
   toml::array fields;
   for (const auto& f : s.output.fields) fields.push_back(f);
   root.insert("output", toml::table{{"interval", s.output.interval}, {"fields", std::move(fields)}});
+  if (s.checkpoint.interval > 0.0 || s.checkpoint.wall_minutes > 0.0) {
+    toml::table c;
+    if (s.checkpoint.interval > 0.0) c.insert("interval", s.checkpoint.interval);
+    if (s.checkpoint.wall_minutes > 0.0) c.insert("wall_minutes", s.checkpoint.wall_minutes);
+    root.insert("checkpoint", std::move(c));
+  }
   const auto& r = s.reference;
   switch (r.kind) {
     case ReferenceSpec::Kind::None: root.insert("reference", toml::table{{"type", "none"}}); break;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -83,7 +84,8 @@ StudyResult run_study(const StudyOptions& opt) {
 
   StudyResult res;
   std::map<std::string, json> previous;  // per variant: the last row, for the observed order
-  for (std::size_t k = 0; k < jobs.size(); ++k) {
+  std::optional<StoppedRun> stopped;      // a signal stopped a run: study.csv keeps the rows so far
+  for (std::size_t k = 0; k < jobs.size() && !stopped; ++k) {
     const Job& j = jobs[k];
     const fs::path dir = opt.out / j.variant->name / spacing_tag(j.dx);
     spdlog::info("study [{}/{}] variant {}, spacing {:g} m -> {}", k + 1, jobs.size(), j.variant->name, j.dx,
@@ -98,6 +100,10 @@ StudyResult run_study(const StudyOptions& opt) {
         status = "failed";
         spdlog::warn("study: variant {}, spacing {:g}: the run went unstable: {}", j.variant->name, j.dx,
                      e.failure.fault.detail);
+        break;
+      } catch (const StoppedRun& e) {
+        status = "interrupted";
+        stopped = e;
         break;
       }
       walls.push_back(summary["wall_s"].get<double>());
@@ -145,6 +151,7 @@ StudyResult run_study(const StudyOptions& opt) {
     csv += "\n";
   }
   write_file_atomic(opt.out / "study.csv", csv);
+  if (stopped) throw *stopped;
 
   // study.png, drawn by the matplotlib script (the solver itself has no plotting library).
   if (!opt.plot_script.empty() && fs::exists(opt.plot_script)) {

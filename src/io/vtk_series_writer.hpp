@@ -22,10 +22,16 @@ class VtkSeriesWriter final : public RunObserver<D> {
   VtkSeriesWriter(std::filesystem::path dir, std::vector<std::string> fields, std::map<std::string, double> constants = {});
   void on_snapshot(const Particles<D>& P, const StepInfo& info) override;
   void summarize(nlohmann::json& summary, std::vector<std::string>& report) const override;
+  // The snapshots written so far (their files stay in the run directory).
+  void persist(StateArchive& ar) override {
+    ar.section("particle series");
+    ar(entries_);
+  }
 
   struct Entry {
     double time;
     std::string file;
+    void persist(StateArchive& ar) { ar(time, file); }
   };
   const std::vector<Entry>& entries() const { return entries_; }
 

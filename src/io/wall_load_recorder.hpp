@@ -49,6 +49,11 @@ class WallLoadRecorder final : public RunObserver<D> {
 
 
 
+  void persist(StateArchive& ar) override {
+    ar.section("wall load");
+    ar(t_, f_, I_);
+  }
+
  private:
   nlohmann::json table() const {
     nlohmann::json j{{"p0_Pa", p0_}, {"length_m", length_ * scale_},

@@ -26,6 +26,7 @@
 #include "physics/viscosity_switch.hpp"
 #include "sph/eval_context.hpp"
 #include "sph/pair_data.hpp"
+#include "sph/state_archive.hpp"
 
 namespace bsph {
 
@@ -52,6 +53,9 @@ struct Switches {
     Vec<D> Du = Vec<D>::Zero();
     double vsig = 0.0, R = 0.0;
   };
+
+  // The time of the last gathering carries over a checkpoint (the next rates are over it).
+  void persist(StateArchive& ar) { ar(active, last_time, dt); }
 
   void prepare(const EvalContext& ctx, Particles<D>& P) {
     active = ctx.first || ctx.stage != Stage::Full;  // a leapfrog step's one evaluation gathers too

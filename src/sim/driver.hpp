@@ -3,7 +3,9 @@
 // predictor-corrector or the leapfrog), check the state, and tell the observers. Output
 // times and the end time are hit exactly by shortening the step.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -20,6 +22,14 @@
 
 namespace bsph {
 
+// When a run saves its state (docs/output.md, "Checkpoints and restart"): every `interval`
+// of simulated time, every `wall_minutes` of wall-clock time (0: not), and always when a
+// signal stops it.
+struct CheckpointSchedule {
+  double interval = 0.0;
+  double wall_minutes = 0.0;
+};
+
 struct DriverConfig {
   double end_time = 0.0;
   double output_interval = 0.0;  // 0: snapshots at start and end only
@@ -27,6 +37,7 @@ struct DriverConfig {
   double dt_collapse = 1e-5;  // fraction of the first step's dt below which the run stops
   TimestepParams timestep;
   IntegratorChoice integrator;  // Eqs. (32)-(34), or the leapfrog (with individual steps)
+  CheckpointSchedule checkpoint;
 };
 
 class UnstableRun : public std::runtime_error {
@@ -46,6 +57,11 @@ class Driver {
   void add_observer(RunObserver<D>* o) { observers_.push_back(o); }
   const StepInfo& info() const { return info_; }
 
+  // Called after a step when a checkpoint is due (cfg.checkpoint) and when a signal stops
+  // the run, before the stop's own snapshot: it saves the run's state (persist) so that a
+  // restart continues from the end of that step.
+  void on_checkpoint(std::function<void(const StepInfo&)> write) { checkpoint_ = std::move(write); }
+
   // Runs to the end time, or to the end of the step in which a stop was requested
   // (info().stopped_by); throws UnstableRun (after telling the observers) on a fault.
   void run() {
@@ -54,12 +70,51 @@ class Driver {
     check(last_.fault);
     for (auto* o : observers_) o->on_start(P_, info_);
     for (auto* o : observers_) o->on_snapshot(P_, info_);
+    outputs_ = 1;
+    checkpoints_ = 1;
+    advance();
+  }
+
+  // Goes on from the state a checkpoint restored (persist, loading) as run() would have.
+  // (A forced restart may have changed the output interval: the next output is then the
+  // first of the new series after the time reached; for an unchanged one it already is.)
+  void resume() {
+    info_.eval = &last_;
+    const double eps = 1e-12 * std::max(cfg_.end_time, 1e-300);
+    while (output_time(outputs_) < std::min(info_.time + eps, cfg_.end_time)) ++outputs_;
+    advance();
+  }
+
+  // The whole run's state, both ways (sph/state_archive.hpp): the time loop's, the particles
+  // and their rates, the integrator's, the evaluator's with its boundaries', and every
+  // observer's. Saving only reads.
+  void persist(StateArchive& ar) {
+    ar.section("time loop");
+    ar.expect(observers_.size(), "the number of observers");
+    ar(info_.time, info_.step, info_.dt, info_.dt_limit, info_.limit, info_.particle_updates, dt_first_, outputs_,
+       checkpoints_, last_.density, last_.ghosts, last_.reflected, last_.buffers);
+    P_.persist(ar);
+    ar.section("rates");
+    ar(f_);
+    if (auto* its = std::get_if<IndividualSteps<D>>(&integrator_)) its->persist(ar);
+    eval_.persist(ar);
+    for (auto* o : observers_) o->persist(ar);
+  }
+
+  const Derivatives<D>& derivatives() const { return f_; }
+
+ private:
+  // Output times k * interval, computed afresh each time so they carry no summed round-off;
+  // checkpoint times likewise.
+  double output_time(long k) const {
+    return cfg_.output_interval > 0.0 ? std::min(cfg_.end_time, k * cfg_.output_interval) : cfg_.end_time;
+  }
+
+  void advance() {
     const double end = cfg_.end_time;
     const double eps = 1e-12 * std::max(end, 1e-300);
-    // Output times k * interval, computed afresh each time so they carry no summed round-off.
-    long outputs = 1;
-    auto output_time = [&](long k) { return cfg_.output_interval > 0.0 ? std::min(end, k * cfg_.output_interval) : end; };
-    double next_out = output_time(outputs);
+    double next_out = output_time(outputs_);
+    auto last_checkpoint = std::chrono::steady_clock::now();
     while (info_.time < end - eps) {
       if (info_.step >= cfg_.max_steps)
         throw_failure({no_particle, "step count", fmt::format("reached time.max_steps = {} before the end time", cfg_.max_steps), {}});
@@ -92,12 +147,25 @@ class Driver {
       const bool snapshot = info_.time >= next_out - eps;
       if (snapshot) {
         for (auto* o : observers_) o->on_snapshot(P_, info_);
-        next_out = output_time(++outputs);
+        next_out = output_time(++outputs_);
+      }
+      const bool stop = stop_request().load() != 0 && info_.time < end - eps;
+      // A checkpoint at the first step's end past each k * interval of simulated time (the
+      // steps are not shortened for it, so a run with checkpoints takes the same steps as
+      // one without), or after wall_minutes of wall-clock time.
+      const auto now = std::chrono::steady_clock::now();
+      bool due = cfg_.checkpoint.interval > 0.0 && info_.time >= checkpoints_ * cfg_.checkpoint.interval - eps;
+      while (cfg_.checkpoint.interval > 0.0 && info_.time >= checkpoints_ * cfg_.checkpoint.interval - eps) ++checkpoints_;
+      due |= cfg_.checkpoint.wall_minutes > 0.0 &&
+             std::chrono::duration<double>(now - last_checkpoint).count() >= 60.0 * cfg_.checkpoint.wall_minutes;
+      if (checkpoint_ && (due || stop) && info_.time < end - eps) {
+        checkpoint_(info_);
+        last_checkpoint = std::chrono::steady_clock::now();
       }
       // A signal ends the run here, after a whole step, with the state it reached kept as a
       // snapshot and every observer finished as at the end time.
-      if (const int sig = stop_request().load(); sig != 0 && info_.time < end - eps) {
-        info_.stopped_by = sig;
+      if (stop) {
+        info_.stopped_by = stop_request().load();
         if (!snapshot)
           for (auto* o : observers_) o->on_snapshot(P_, info_);
         break;
@@ -106,9 +174,6 @@ class Driver {
     for (auto* o : observers_) o->on_finish(P_, info_);
   }
 
-  const Derivatives<D>& derivatives() const { return f_; }
-
- private:
   void check(const std::optional<ParticleFault>& fault) {
     if (fault) throw_failure(*fault);
   }
@@ -126,6 +191,9 @@ class Driver {
   EvalReport last_;
   StepInfo info_;
   double dt_first_ = 0.0;
+  long outputs_ = 1;      // snapshots so far: the next is at output_time(outputs_)
+  long checkpoints_ = 1;  // the next checkpoint by simulated time is at checkpoints_ * interval
+  std::function<void(const StepInfo&)> checkpoint_;
   std::vector<RunObserver<D>*> observers_;
 };
 

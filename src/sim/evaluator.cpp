@@ -142,6 +142,16 @@ class EvaluatorOf final : public Evaluator<D> {
   const GhostTable& ghosts() const override { return ghosts_; }
   double support() const override { return K::support; }
 
+  void persist(StateArchive& ar) override {
+    ar.section("evaluator");
+    ar.expect(boundaries_.size(), "the number of boundaries");
+    ar.expect(wall_probe_ != nullptr, "whether a wall's load is measured");
+    ar(full_evaluations_, ghosts_, grid_, wide_);
+    if (wall_probe_) ar(*wall_probe_);
+    forces_->persist(ar);
+    for (auto* b : boundaries_) b->persist(ar);
+  }
+
   void between_steps(Particles<D>& P, Derivatives<D>& f, double t) override {
     // Open faces add and remove reals here as at the predictor-corrector's full step; f
     // follows each particle by its id, and one that just entered starts without rates (its

@@ -39,6 +39,10 @@ class Evaluator {
   virtual const GhostTable& ghosts() const = 0;
   // The kernel's support in units of h (pairs interact within support max(h_i, h_j)).
   virtual double support() const = 0;
+  // For a checkpoint, both ways (sph/state_archive.hpp): the last evaluation's cells and
+  // ghosts (read between steps), its counters, the terms', the measured wall's and every
+  // boundary's state, in list order.
+  virtual void persist(StateArchive& ar) = 0;
 };
 
 struct EvaluatorConfig {

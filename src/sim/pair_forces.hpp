@@ -50,6 +50,8 @@ class PairForces {
                    const ActiveSet& active) const = 0;
   // The mass-exchanging term as boundaries see it (null without one).
   virtual const MassTrades<D>* trades() const = 0;
+  // The terms' state between evaluations, for a checkpoint (sph/state_archive.hpp).
+  virtual void persist(StateArchive& ar) = 0;
 };
 
 template <int D, class K>

@@ -42,8 +42,16 @@ class PairForcesOf final : public PairForces<D, K> {
     Loop::run(P, grid, cache, wide, f.a, f.dudt, f.dmdt, terms_, split, weights, active);
   }
   const MassTrades<D>* trades() const override { return trades_.get(); }
+  // The terms that keep state between evaluations (the switches) say what it is.
+  void persist(StateArchive& ar) override {
+    std::apply([&](auto&... t) { (persist_term(t, ar), ...); }, terms_);
+  }
 
  private:
+  template <class T>
+  static void persist_term(T& t, StateArchive& ar) {
+    if constexpr (requires { t.persist(ar); }) t.persist(ar);
+  }
   template <class T>
   void make_trades(const T& t) {
     if constexpr (bsph::exchanges_mass<T>()) trades_ = std::make_unique<ImageTrades<D, K, T>>(t);

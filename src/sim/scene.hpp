@@ -147,6 +147,12 @@ struct OutputSpec {
   std::vector<std::string> fields;
 };
 
+// [checkpoint]: when the run saves its state for a restart (a signal stop always does).
+struct CheckpointSpec {
+  double interval = 0.0;      // s of simulated time; 0: not by simulated time
+  double wall_minutes = 0.0;  // minutes of wall-clock time; 0: not by the clock
+};
+
 struct RiemannStateSpec {
   double density = 0.0, velocity = 0.0, pressure = 0.0;
 };
@@ -283,6 +289,7 @@ struct Scene {
   std::vector<RegionSpec> regions;
   std::vector<EnergyDepositSpec> deposits;
   OutputSpec output;
+  CheckpointSpec checkpoint;
   std::vector<GaugeSpec> gauges;
   BlastSpec blast;
   std::optional<InflowBoundarySpec> inflow;

@@ -172,6 +172,7 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* 
                             .individual_steps = scene.time.individual_steps,
                             .individual = {.levels = scene.time.step_levels, .limiter = scene.time.step_limiter}};
   sim->driver.timestep.dt_max = scene.time.dt_max;
+  sim->driver.checkpoint = {.interval = scene.checkpoint.interval, .wall_minutes = scene.checkpoint.wall_minutes};
   sim->driver.timestep.rings = scene.info.axisymmetric;
   return sim;
 }

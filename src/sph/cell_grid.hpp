@@ -10,6 +10,7 @@
 #include <limits>
 #include <vector>
 
+#include "sph/state_archive.hpp"
 #include "sph/vec.hpp"
 #include "sph/vector_isa.hpp"
 
@@ -38,6 +39,7 @@ class CellGrid {
     for (std::size_t p = 0; p < new_of_old.size(); ++p) cell_of_[new_of_old[p]] = old[p];
   }
   double cell_size() const { return cell_; }
+  void persist(StateArchive& ar) { ar(cell_, inv_cell_, lo_, dims_, start_, index_, xs_, cell_of_); }
   std::size_t point_count() const { return index_.size(); }
   std::size_t cell_count() const { return start_.empty() ? 0 : start_.size() - 1; }
 

@@ -155,6 +155,12 @@ class IndividualSteps {
   }
 
   const TimeBinStats& stats() const { return stats_; }
+  // Every particle's bin, step and rates carry over a checkpoint (a macro step ends with all
+  // in step, but the bins are the next one's start).
+  void persist(StateArchive& ar) {
+    ar.section("individual steps");
+    ar(stats_, dt_, since_, du_old_, cfl_, a_old_, start_, end_, bin_, old_bin_, wanted_, in_set_, active_);
+  }
 
  private:
   // The coarsest bin whose step delta / 2^b does not exceed dt (tick_bits + 1: none).

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sph/particle_fields.hpp"
+#include "sph/state_archive.hpp"
 
 namespace bsph {
 
@@ -86,6 +87,15 @@ struct Particles {
       gather_field(f, order);
     });
     n_real = order.size();
+  }
+
+  // Every entry of every field the store holds, ghosts included (the last evaluation's
+  // ghosts and cells are read between steps): for a checkpoint.
+  void persist(StateArchive& ar) {
+    ar.section("particles");
+    ar.expect(enabled_, "the set of optional fields");
+    ar(n_real);
+    for_each_allocated([&](const FieldInfo&, auto& f) { ar(f); });
   }
 
   // The fields this store holds: every field but the optional ones not enabled.

@@ -17,6 +17,7 @@ struct Derivatives {
   std::array<std::vector<double>, D> a;  // dv/dt
   std::vector<double> dudt;
   std::vector<double> dmdt;  // only with the multimass correction (masses then evolve)
+  void persist(StateArchive& ar) { ar(a, dudt, dmdt); }
   void resize(std::size_t n, bool with_mass = false) {
     for (auto& ad : a) ad.assign(n, 0.0);
     dudt.assign(n, 0.0);

@@ -30,6 +30,7 @@ class WideNeighbours {
   void build(const Particles<D>& P, const CellGrid<D>& grid, double support, double h_cap);
 
   double h_cap() const { return h_cap_; }
+  void persist(StateArchive& ar) { ar(h_cap_, any_wide_, start_, idx_, sweep_h_); }
   bool empty() const { return idx_.empty(); }
   // The smoothing length point p (a real or a ghost) sweeps out to (times the support):
   // max(h_p, H_p). Every point with h <= h_cap that reaches p lies within it.

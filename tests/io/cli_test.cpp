@@ -187,7 +187,79 @@ TEST(Cli, ASignalStopsTheRunAfterAStepAndKeepsItsState) {
     const std::regex last("timestep=\"([0-9.e+-]+)\" group=\"\" part=\"0\" file=\"[^\"]+\"/>\n  </Collection>");
     ASSERT_TRUE(std::regex_search(pvd, m, last)) << pvd;
     EXPECT_DOUBLE_EQ(std::stod(m[1].str()), t);
+    // How to go on, and the checkpoint it names.
+    EXPECT_NE(output.find("continue it with: blastsph run --restart " + out.string()), std::string::npos) << output;
+    EXPECT_NE(summary.find("\"continue\": \"blastsph run --restart " + out.string()), std::string::npos) << summary;
+    EXPECT_TRUE(std::filesystem::exists(out / "checkpoint" / "state.bin"));
   }
+}
+
+// A checkpoint that cannot be written stops the run like any failed write, and the one before
+// it stays whole: sod_2d's checkpoint is 1.2 MB, its snapshots at most 178 KiB, so under a
+// 400 KiB limit the snapshots are written and the checkpoint is not. The run with the earlier
+// checkpoint is extended (--force, a later end time) under that limit.
+TEST(Cli, ACheckpointThatCannotBeWrittenLeavesTheLastOneWhole) {
+  test::TempDir dir("cli");
+  const auto out = dir / "run";
+  const std::string scene = test::source_path("cases/sod_2d.toml") + " --set checkpoint.interval=0.05";
+  const auto r = run("run -q " + scene + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string saved = slurp(out / "checkpoint" / "state.bin");
+  ASSERT_GT(saved.size(), 400u * 1024u);
+  const auto [code, output] = test::run_command("sh -c \"ulimit -f 800; trap '' XFSZ; exec " + std::string(BLASTSPH_BINARY) +
+                                                " run -q " + scene + " --set scene.end_time=0.3 --restart " +
+                                                out.string() + " --force\"");
+  EXPECT_EQ(code, 1) << output;
+  EXPECT_NE(output.find("cannot write " + (out / "checkpoint" / "state.bin").string() + ": File too large"),
+            std::string::npos)
+      << output;
+  EXPECT_TRUE(slurp(out / "checkpoint" / "state.bin") == saved);
+  for (const auto& e : std::filesystem::directory_iterator(out / "checkpoint"))
+    EXPECT_EQ(e.path().filename(), "state.bin");
+  EXPECT_EQ(first_broken_file(out), "");
+}
+
+// A study a signal stops keeps the rows it has: study.csv lists the interrupted run, whose
+// directory holds its checkpoint.
+TEST(Cli, AStudyStoppedByASignalKeepsItsTable) {
+  test::TempDir dir("cli");
+  const auto out = dir / "study";
+  const std::string output =
+      test::run_command("sh -c '" + std::string(BLASTSPH_BINARY) + " study -q " + test::source_path("cases/sod_2d.toml") +
+                        " --resolutions 0.0025,0.002 --out " + out.string() +
+                        " & pid=$!; sleep 1.5; kill -TERM $pid; wait $pid; echo exit=$?'")
+          .output;
+  EXPECT_NE(output.find("exit=143"), std::string::npos) << output;
+  EXPECT_NE(output.find("study.csv holds the rows so far"), std::string::npos) << output;
+  const std::string csv = slurp(out / "study.csv");
+  EXPECT_NE(csv.find("base,0.0025,interrupted"), std::string::npos) << csv;
+  EXPECT_EQ(csv.find("0.002,"), std::string::npos) << csv;  // not started
+  EXPECT_TRUE(std::filesystem::exists(out / "base" / "dx_0.0025" / "checkpoint" / "state.bin"));
+}
+
+// A run a signal stopped, continued with --restart, ends with the files of the run that was
+// never stopped, bit for bit: the snapshot the stop added is replaced by the series' own.
+TEST(Cli, ARunStoppedByASignalContinuesBitForBit) {
+  test::TempDir dir("cli");
+  const std::string scene = test::source_path("cases/sod_2d.toml") + " --set resolution.spacing=0.0025";
+  const auto whole = run("run -q " + scene + " --out " + (dir / "whole").string());
+  ASSERT_EQ(whole.code, 0) << whole.output;
+  const auto out = dir / "stopped";
+  const std::string stopped =
+      test::run_command("sh -c '" + std::string(BLASTSPH_BINARY) + " run -q " + scene + " --out " + out.string() +
+                        " & pid=$!; sleep 1.5; kill -TERM $pid; wait $pid; echo exit=$?'")
+          .output;
+  ASSERT_NE(stopped.find("exit=143"), std::string::npos) << stopped;
+  const auto again = run("run -q --restart " + out.string());
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_NE(again.output.find("continuing from " + (out / "checkpoint" / "state.bin").string()), std::string::npos)
+      << again.output;
+  EXPECT_EQ(test::run_differences(dir / "whole", out), "");
+  // With the scene file named again it is the same restart; an option that changes it is refused.
+  const auto changed = run("run -q " + scene + " --set time.cfl=0.2 --restart " + out.string());
+  EXPECT_EQ(changed.code, 2) << changed.output;
+  EXPECT_NE(changed.output.find("the scene differs"), std::string::npos) << changed.output;
+  EXPECT_NE(changed.output.find("cfl = 0.2"), std::string::npos) << changed.output;
 }
 
 // An instruction set that is not one of the names is bad input, and so is one this CPU lacks

@@ -23,7 +23,8 @@ const std::vector<std::string> bases = {"cases/sod_1d.toml",
                                         "cases/planar/unprotected_1d.toml",
                                         "cases/explosives/detonation_slab_1d.toml",
                                         "cases/materials/air_polystyrene_tube.toml",
-                                        "cases/stability/leblanc.toml"};
+                                        "cases/stability/leblanc.toml",
+                                        "cases/explosives/free_air_hemisphere.toml"};
 
 // The first issue's place: "FILE:LINE:COLUMN: key: message", or "--set ...: key: message".
 // Returns "" when it is there, else what was printed.

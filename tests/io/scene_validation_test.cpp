@@ -91,6 +91,21 @@ TEST(SceneValidation, OutOfRangeValue) {
   EXPECT_NE(d.find("scene.dimension: expected an integer in [1, 2], got the integer 3"), std::string::npos) << d;
 }
 
+// [checkpoint] needs a time of one kind or the other, each positive.
+TEST(SceneValidation, CheckpointTimesArePositiveAndOneIsGiven) {
+  const auto none = issues_of(good + "\n[checkpoint]\n");
+  EXPECT_NE(none.find("checkpoint.interval: missing; expected a time in s of simulated time"), std::string::npos) << none;
+  const auto negative = issues_of(good + "\n[checkpoint]\ninterval = -1\nwall_minutes = 0\n");
+  EXPECT_NE(negative.find("checkpoint.interval: expected a number > 0, got the integer -1"), std::string::npos) << negative;
+  EXPECT_NE(negative.find("checkpoint.wall_minutes: expected a number > 0, got the integer 0"), std::string::npos)
+      << negative;
+  const auto unknown = issues_of(good + "\n[checkpoint]\ninterval = 0.01\nevery = 3\n");
+  EXPECT_NE(unknown.find("checkpoint.every"), std::string::npos) << unknown;
+  const Scene s = parse_scene_text(good + "\n[checkpoint]\nwall_minutes = 20\n", "good.toml", {});
+  EXPECT_EQ(s.checkpoint.wall_minutes, 20.0);
+  EXPECT_EQ(s.checkpoint.interval, 0.0);
+}
+
 TEST(SceneValidation, StillnessAveragesStartBeforeTheEnd) {
   const auto e = issues_of(good + "\n[stillness]\nfrom = 0.1\n");
   EXPECT_NE(e.find("bad.toml:26:8: stillness.from: expected a time before the end time (0.1 s)"), std::string::npos) << e;

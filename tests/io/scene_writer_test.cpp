@@ -61,6 +61,26 @@ TEST(ResolvedScene, ATimeStepBoundIsKeptAndNoBoundIsLeftOut) {
   EXPECT_TRUE(std::isinf(parse_scene_text(text, "r.toml", {}).time.dt_max));
 }
 
+TEST(ResolvedScene, KeepsTheCheckpointTimes) {
+  const Scene s = parse_scene_text(glass_box, "g.toml", {"checkpoint.interval=0.02", "checkpoint.wall_minutes=30"});
+  const Scene again = parse_scene_text(resolved_scene_toml(s), "r.toml", {});
+  EXPECT_EQ(again.checkpoint.interval, 0.02);
+  EXPECT_EQ(again.checkpoint.wall_minutes, 30.0);
+  EXPECT_EQ(resolved_scene_toml(parse_scene_text(glass_box, "g.toml", {})).find("checkpoint"), std::string::npos);
+}
+
+// The blast comparison survives (a resolved scene without it had dropped summary.json's `blast`
+// and blast.csv from a rerun, and from a restart).
+TEST(ResolvedScene, KeepsTheBlastComparison) {
+  const Scene s = parse_scene_file(test::source_path("cases/explosives/free_air_hemisphere.toml"));
+  ASSERT_TRUE(s.blast.enabled);
+  const Scene again = parse_scene_text(resolved_scene_toml(s), "r.toml", {});
+  EXPECT_TRUE(again.blast.enabled);
+  EXPECT_EQ(again.blast.tnt_pressure, s.blast.tnt_pressure);
+  EXPECT_EQ(again.blast.tnt_impulse, s.blast.tnt_impulse);
+  EXPECT_EQ(again.blast.center, s.blast.center);
+}
+
 // Every shipped scene's resolved form parses again (the run writes it; a user reruns it).
 TEST(ResolvedScene, EveryShippedCaseParsesAgain) {
   int resolved = 0;

@@ -1,5 +1,6 @@
 #pragma once
 // What a stopped or failed run may leave in its directory: complete files only.
+#include <algorithm>
 #include <filesystem>
 #include <regex>
 #include <string>
@@ -37,6 +38,39 @@ inline std::string first_broken_file(const std::filesystem::path& dir) {
     for (const auto& f : listed_snapshots(dir))
       if (!fs::exists(dir / f) || !whole_vtk(dir / f)) return f;
   return "";
+}
+
+// What differs between two run directories, "" when nothing: the files each holds (the
+// checkpoint aside), every file's bytes, and summary.json's keys and values but for the run's
+// own cost (wall and CPU seconds, rate, memory) and restarted_from.
+inline std::string run_differences(const std::filesystem::path& a, const std::filesystem::path& b) {
+  namespace fs = std::filesystem;
+  auto files = [](const fs::path& dir) {
+    std::vector<std::string> out;
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+      const std::string rel = fs::relative(e.path(), dir).string();
+      if (e.is_regular_file() && !rel.starts_with("checkpoint/")) out.push_back(rel);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  const auto fa = files(a), fb = files(b);
+  if (fa != fb) return "the directories hold different files";
+  std::string diff;
+  for (const auto& f : fa) {
+    if (f == "summary.json") {
+      auto clean = [](nlohmann::json j) {
+        for (const char* k : {"wall_s", "cpu_s", "particle_updates_per_s", "peak_memory_mib", "restarted_from"}) j.erase(k);
+        return j;
+      };
+      const auto ja = clean(nlohmann::json::parse(read_text((a / f).string())));
+      const auto jb = clean(nlohmann::json::parse(read_text((b / f).string())));
+      if (ja != jb) diff += " summary.json (" + nlohmann::json::diff(ja, jb).dump() + ")";
+    } else if (read_text((a / f).string()) != read_text((b / f).string())) {
+      diff += " " + f;
+    }
+  }
+  return diff;
 }
 
 }  // namespace bsph::test

@@ -1,0 +1,112 @@
+#include "io/checkpoint_file.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "io/atomic_file.hpp"
+#include "sph/state_archive.hpp"
+
+namespace bsph {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr std::string_view magic = "blastsph checkpoint 1\n";  // the format's version is its last number
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void persist_header(StateArchive& ar, CheckpointHeader& h) { ar(h.build, h.scene, h.source, h.dimension, h.time, h.step); }
+
+std::vector<std::string> scene_lines(std::string_view text) {
+  std::vector<std::string> lines;
+  std::istringstream in{std::string(text)};
+  for (std::string line; std::getline(in, line);)
+    if (!line.starts_with("# From:")) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace
+
+fs::path checkpoint_file(const fs::path& run_dir) { return run_dir / "checkpoint" / "state.bin"; }
+
+const std::string& build_id() {
+  static const std::string id = [] {
+    // FNV-1a, 64 bits, over the executable's bytes.
+    const std::string exe = read_all("/proc/self/exe");
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : exe) {
+      h ^= c;
+      h *= 1099511628211ull;
+    }
+    return fmt::format("{} {:016x}", BLASTSPH_VERSION, h);
+  }();
+  return id;
+}
+
+void write_checkpoint(const fs::path& run_dir, const CheckpointHeader& header, std::string_view state) {
+  fs::create_directories(run_dir / "checkpoint");
+  StateArchive ar = StateArchive::saving();
+  CheckpointHeader h = header;
+  persist_header(ar, h);
+  const std::uint64_t header_size = ar.bytes().size();
+  write_file_atomic(checkpoint_file(run_dir),
+                    {magic, std::string_view(reinterpret_cast<const char*>(&header_size), sizeof header_size),
+                     ar.bytes(), state});
+}
+
+Checkpoint read_checkpoint(const fs::path& run_dir) {
+  Checkpoint c;
+  c.file = checkpoint_file(run_dir);
+  std::error_code ec;
+  if (!fs::is_regular_file(c.file, ec))
+    throw CheckpointError(fmt::format("{} has no checkpoint ({} does not exist): only a run that wrote one, at a "
+                                      "[checkpoint] interval or when a signal stopped it, can be continued",
+                                      run_dir.string(), c.file.string()));
+  std::string bytes = read_all(c.file);
+  std::uint64_t header_size = 0;
+  if (!bytes.starts_with(magic) || bytes.size() < magic.size() + sizeof header_size)
+    throw CheckpointError(fmt::format("{} is not a blastsph checkpoint of this format (it does not begin with \"{}\")",
+                                      c.file.string(), magic.substr(0, magic.size() - 1)));
+  std::memcpy(&header_size, bytes.data() + magic.size(), sizeof header_size);
+  const std::size_t begin = magic.size() + sizeof header_size;
+  if (header_size > bytes.size() - begin) throw CheckpointError(c.file.string() + " is cut short (its header is incomplete)");
+  try {
+    StateArchive ar = StateArchive::loading(bytes.substr(begin, header_size));
+    persist_header(ar, c.header);
+  } catch (const StateMismatch& e) {
+    throw CheckpointError(fmt::format("{} has a damaged header: {}", c.file.string(), e.what()));
+  }
+  c.state = bytes.substr(begin + header_size);
+  return c;
+}
+
+void check_checkpoint_matches(const Checkpoint& c, std::string_view resolved_scene) {
+  if (c.header.build != build_id())
+    throw CheckpointError(fmt::format("{} was written by another build of blastsph ({}; this one is {}): a restart "
+                                      "continues bit for bit only in the build that wrote it; pass --force to continue "
+                                      "anyway",
+                                      c.file.string(), c.header.build, build_id()));
+  const auto was = scene_lines(c.header.scene), now = scene_lines(resolved_scene);
+  for (std::size_t k = 0; k < std::max(was.size(), now.size()); ++k) {
+    const std::string a = k < was.size() ? was[k] : "(nothing)", b = k < now.size() ? now[k] : "(nothing)";
+    if (a == b) continue;
+    throw CheckpointError(fmt::format("the scene differs from the one {} was written for, at line {} of the resolved "
+                                      "scene: the checkpoint's has \"{}\", this run's \"{}\"; restart without a scene "
+                                      "file (the checkpoint's own is used), or pass --force to continue with the "
+                                      "changed one",
+                                      c.file.string(), k + 1, a, b));
+  }
+}
+
+}  // namespace bsph
