@@ -206,8 +206,9 @@ TEST(Restart, RefusesAnotherBuildOrAChangedSceneUnlessForced) {
 }
 
 // A state that does not fit the scene (here: the switches' fields, which the checkpoint's
-// scene did not have) is refused even when forced, and so are damaged files; through the
-// command line: exit 2, the message, and the run's files untouched.
+// scene did not have) is refused even when forced, and so are damaged files (the file ends
+// with a hash of all before it); through the command line: exit 2, the message, and the
+// run's files untouched.
 TEST(Restart, RefusesAStateThatDoesNotFitOrADamagedFile) {
   test::TempDir dir("restart");
   const fs::path run = dir / "run";
@@ -230,7 +231,10 @@ TEST(Restart, RefusesAStateThatDoesNotFitOrADamagedFile) {
     std::string content;
     const char* message;
   };
-  const std::vector<Damage> damaged{{bytes.substr(0, bytes.size() / 2), "ends inside the state of"},
+  std::string flipped = bytes;
+  flipped[bytes.size() / 3] ^= 0x10;
+  const std::vector<Damage> damaged{{bytes.substr(0, bytes.size() / 2), "is damaged or cut short"},
+                                    {flipped, "is damaged or cut short"},
                                     {bytes.substr(0, 30), "header is incomplete"},
                                     {"not a checkpoint at all\n", "is not a blastsph checkpoint"},
                                     {"", "is not a blastsph checkpoint"}};
@@ -241,6 +245,19 @@ TEST(Restart, RefusesAStateThatDoesNotFitOrADamagedFile) {
     EXPECT_NE(r.output.find(d.message), std::string::npos) << r.output;
     EXPECT_EQ(test::read_text((run / "summary.json").string()), summary) << d.message;
   }
+  // Every cut and every flipped byte, at 40 places through the file (the header's scene text
+  // and sizes included), is refused before any of it is used.
+  for (std::size_t k = 1; k <= 40; ++k) {
+    const std::size_t at = k * (bytes.size() - 1) / 41;
+    std::string bad = bytes;
+    bad[at] = static_cast<char>(bad[at] ^ 0x01);
+    for (const std::string& content : {bytes.substr(0, at), bad}) {
+      std::ofstream(checkpoint_file(run), std::ios::binary) << content;
+      EXPECT_THROW(read_checkpoint(run), CheckpointError) << "byte " << at << " of " << bytes.size();
+    }
+  }
+  std::ofstream(checkpoint_file(run), std::ios::binary) << bytes;
+  EXPECT_NO_THROW(read_checkpoint(run));
   fs::remove(checkpoint_file(run));
   const auto r = test::run_command(std::string(BLASTSPH_BINARY) + " run -q --restart " + run.string());
   EXPECT_EQ(r.code, 2) << r.output;
