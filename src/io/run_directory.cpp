@@ -42,16 +42,20 @@ bool is_run_file(const std::string& name) {
   return std::find(files.begin(), files.end(), base) != files.end();
 }
 
-// An earlier run's files in `dir`, its checkpoint included (and nothing else there).
-void remove_run_files(const fs::path& dir) {
+// An earlier run's files in `dir`, its checkpoint included (and nothing else there); with
+// `temporaries_only`, only the temporaries a killed run left (a restart's clean-up).
+void remove_run_files(const fs::path& dir, bool temporaries_only = false) {
+  auto temporary = [](const fs::path& p) { return p.filename().string().find(".tmp.") != std::string::npos; };
   for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_regular_file() && is_run_file(e.path().filename().string())) fs::remove(e.path());
+    if (e.is_regular_file() && is_run_file(e.path().filename().string()) && (!temporaries_only || temporary(e.path())))
+      fs::remove(e.path());
   const fs::path saved = dir / "checkpoint";
   std::error_code ec;
   if (!fs::is_directory(saved, ec)) return;
   static const std::regex ours(R"(state\.bin(\.tmp\.\d+)?)");
   for (const auto& e : fs::directory_iterator(saved))
-    if (std::regex_match(e.path().filename().string(), ours)) fs::remove(e.path());
+    if (std::regex_match(e.path().filename().string(), ours) && (!temporaries_only || temporary(e.path())))
+      fs::remove(e.path());
   if (fs::is_empty(saved, ec)) fs::remove(saved, ec);
 }
 
@@ -154,7 +158,9 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
     } catch (const StateMismatch& e) {
       throw CheckpointError(fmt::format("{} does not fit this scene: {}", c->file.string(), e.what()));
     }
-    // Only now that the state fits: the scene as it continues (changed only with --force).
+    // Only now that the state fits: what a killed run left half written goes, and the scene
+    // is written as it continues (changed only with --force).
+    remove_run_files(opt.out, true);
     write_file_atomic(opt.out / "scene.resolved.toml", resolved);
     write_file_atomic(opt.out / "state.py", state_script(scene));
     spdlog::info("continuing from {} at step {}, t = {:.9g} s", c->file.string(), c->header.step, c->header.time);

@@ -490,9 +490,9 @@ TEST(GeometryFuzz, EveryBrokenInputIsRefused) {
     LatticeOverrides lattice;
   };
   const std::vector<Base> bases = {
-      {"cases/trap/shock_trap.geometry.toml", {8e-3, std::array<double, 4>{0.0, 0.0, 1.0, 0.12}, true, 4}},
-      {"cases/trap/oblique_wedge.geometry.toml", {8e-3, std::array<double, 4>{0.0, 0.0, 0.6, 0.3}, false, 4}},
-      {"cases/trap/flat_wall.geometry.toml", {8e-3, std::array<double, 4>{0.0, 0.0, 1.1, 0.08}, false, 4}}};
+      {"cases/trap/shock_trap.geometry.toml", {8e-3, std::array<double, 4>{0.0, 0.0, 1.0, 0.12}, true, 4, std::nullopt}},
+      {"cases/trap/oblique_wedge.geometry.toml", {8e-3, std::array<double, 4>{0.0, 0.0, 0.6, 0.3}, false, 4, std::nullopt}},
+      {"cases/trap/flat_wall.geometry.toml", {8e-3, std::array<double, 4>{0.0, 0.0, 1.1, 0.08}, false, 4, std::nullopt}}};
   std::size_t inputs = 0;
   for (const Base& b : bases) {
     std::ifstream f(std::string(BSPH_SOURCE_DIR) + "/" + b.file);

@@ -194,6 +194,32 @@ TEST(Cli, ASignalStopsTheRunAfterAStepAndKeepsItsState) {
   }
 }
 
+// A run killed outright (SIGKILL: no handler, no last checkpoint) at any moment, a checkpoint
+// being written included, continues from the last whole checkpoint it left, and its files end
+// as the uninterrupted run's, bit for bit (what it wrote past that checkpoint is written again).
+TEST(Cli, ARunKilledAtAnyMomentContinuesFromItsLastCheckpoint) {
+  test::TempDir dir("cli");
+  const std::string scene =
+      test::source_path("cases/sod_2d.toml") + " --set resolution.spacing=0.0025 --set checkpoint.interval=0.005";
+  const auto whole = run("run -q " + scene + " --out " + (dir / "whole").string());
+  ASSERT_EQ(whole.code, 0) << whole.output;
+  int continued = 0;
+  for (const char* delay : {"0.9", "1.7", "2.6", "3.4"}) {
+    const auto out = dir / (std::string("killed_") + delay);
+    const std::string killed =
+        test::run_command("sh -c '" + std::string(BLASTSPH_BINARY) + " run -q " + scene + " --out " + out.string() +
+                          " & pid=$!; sleep " + delay + "; kill -KILL $pid; wait $pid; echo exit=$?'")
+            .output;
+    if (killed.find("exit=137") == std::string::npos) continue;  // it had finished
+    if (!std::filesystem::exists(out / "checkpoint" / "state.bin")) continue;  // killed before the first
+    const auto again = run("run -q --restart " + out.string());
+    ASSERT_EQ(again.code, 0) << delay << " s\n" << again.output;
+    EXPECT_EQ(test::run_differences(dir / "whole", out), "") << delay << " s";
+    ++continued;
+  }
+  EXPECT_GE(continued, 2);
+}
+
 // A checkpoint that cannot be written stops the run like any failed write, and the one before
 // it stays whole: sod_2d's checkpoint is 1.2 MB, its snapshots at most 178 KiB, so under a
 // 400 KiB limit the snapshots are written and the checkpoint is not. The run with the earlier
