@@ -1,7 +1,8 @@
 #pragma once
 // A run's checkpoint: one file, DIR/checkpoint/state.bin, written atomically (the previous
 // one stays until the new one is whole). It holds which build wrote it, the resolved scene,
-// where the run stood, and the state every piece saved (sph/state_archive.hpp). A restart
+// where the run stood, and the state every piece saved (sph/state_archive.hpp), and ends
+// with a hash of all before it, checked before any of it is used. A restart
 // continues only in the same build and scene unless forced: another build may round
 // differently, another scene may not fit the state (docs/output.md, "Checkpoints and restart").
 #include <filesystem>

@@ -1,12 +1,12 @@
 // A run continued from a checkpoint gives the same files, bit for bit, as the run that was
 // never stopped: every snapshot, every CSV history, summary.json (but for the run's own cost).
 // Each case runs to its end with checkpoint.interval a fraction of its end time, then a copy
-// of its directory continues from the last checkpoint that run left. With every integrator;
-// on Sod 2D, the planar base case (inflow, outflow, wall load, switches) restarted in the
-// Friedlander's positive phase and after it, a trap with mirror images, multimass foam and the
-// put-back, the skew-gradient quiescent trap, a burning charge and the axisymmetric blast. bench/restart_runs.sh does the same for the
-// 30 small scenes that use every piece. And the refusals: another build, a changed scene, a
-// state that does not fit, a damaged file.
+// of its directory continues from the last checkpoint that run left. With every integrator
+// on Sod 2D; the planar base case (inflow, outflow, wall load, switches) restarted in the
+// Friedlander's positive phase and after it; a trap with mirror images, multimass foam and
+// the put-back; the skew-gradient quiescent trap; a burning charge and the axisymmetric
+// blast. bench/restart_runs.sh does the same for the 30 small scenes that use every piece.
+// And the refusals: another build, a changed scene, a state that does not fit, a damaged file.
 #include <gtest/gtest.h>
 
 #include <filesystem>
