@@ -2,6 +2,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -21,6 +23,13 @@ char in_progress[4096] = "";
 }  // namespace
 
 const char* temp_in_progress() { return in_progress; }
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 AtomicPath::AtomicPath(std::filesystem::path final) : final_(std::move(final)) {
   temp_ = final_;

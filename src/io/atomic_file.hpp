@@ -1,9 +1,10 @@
 #pragma once
-// Writes that a killed run cannot leave half done: content goes to a temporary name in the
-// same directory and is renamed over the final name only once complete (rename(2) is atomic
-// within one file system).
+// The run's files: writes that a killed run cannot leave half done (content goes to a
+// temporary name in the same directory and is renamed over the final name only once
+// complete; rename(2) is atomic within one file system), and whole-file reads.
 #include <filesystem>
 #include <initializer_list>
+#include <string>
 #include <string_view>
 
 namespace bsph {
@@ -29,6 +30,9 @@ class AtomicPath {
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 // The same for a content in pieces, written one after the other (no joined copy of a large one).
 void write_file_atomic(const std::filesystem::path& path, std::initializer_list<std::string_view> pieces);
+
+// A whole file's bytes ("" when it cannot be read).
+std::string read_file(const std::filesystem::path& path);
 
 // The temporary file being written now, "" when none: a signal handler that ends the process
 // at once removes it (unlink(2) is safe there), so that only whole files remain.

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -17,14 +16,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::string_view magic = "blastsph checkpoint 1\n";  // the format's version is its last number
-
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void persist_header(StateArchive& ar, CheckpointHeader& h) { ar(h.build, h.scene, h.source, h.dimension, h.time, h.step); }
 
@@ -63,7 +54,7 @@ fs::path checkpoint_file(const fs::path& run_dir) { return run_dir / "checkpoint
 
 const std::string& build_id() {
   static const std::string id = [] {
-    return fmt::format("{} {:016x}", BLASTSPH_VERSION, hash64(read_all("/proc/self/exe")));
+    return fmt::format("{} {:016x}", BLASTSPH_VERSION, hash64(read_file("/proc/self/exe")));
   }();
   return id;
 }
@@ -91,7 +82,7 @@ Checkpoint read_checkpoint(const fs::path& run_dir) {
     throw CheckpointError(fmt::format("{} has no checkpoint ({} does not exist): only a run that wrote one, at a "
                                       "[checkpoint] interval or when a signal stopped it, can be continued",
                                       run_dir.string(), c.file.string()));
-  std::string bytes = read_all(c.file);
+  std::string bytes = read_file(c.file);
   std::uint64_t header_size = 0, hash = 0;
   if (!bytes.starts_with(magic))
     throw CheckpointError(fmt::format("{} is not a blastsph checkpoint of this format (it does not begin with \"{}\")",
@@ -110,13 +101,14 @@ Checkpoint read_checkpoint(const fs::path& run_dir) {
                                       "with",
                                       c.file.string(), bytes.size() + sizeof hash));
   try {
-    StateArchive ar = StateArchive::loading(bytes.substr(begin, header_size));
+    StateArchive ar = StateArchive::loading(all.substr(begin, header_size));
     persist_header(ar, c.header);
     if (!ar.at_end()) throw StateMismatch("it is longer than its fields");
   } catch (const StateMismatch& e) {
     throw CheckpointError(fmt::format("{} has a damaged header: {}", c.file.string(), e.what()));
   }
-  c.state = bytes.substr(begin + header_size);
+  bytes.erase(0, begin + header_size);  // the state alone, without a second copy of it
+  c.state = std::move(bytes);
   return c;
 }
 

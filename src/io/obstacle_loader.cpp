@@ -7,12 +7,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <fcntl.h>
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "io/atomic_file.hpp"
 #include "io/scene_error.hpp"
 #include "io/wall_file_reader.hpp"
 
@@ -43,13 +42,6 @@ int run_logged(const std::vector<std::string>& args, const fs::path& log) {
   int status = 0;
   if (waitpid(pid, &status, 0) < 0) return -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
-
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 bool same(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(b)}); }
@@ -98,7 +90,7 @@ WallGeometry load_obstacles(const Scene& scene, const fs::path& dir) {
     const int status = run_logged(args, log);
     if (status == -1) fail(scene, "geometry", fmt::format("could not run the geometry tool {} (set BLASTSPH_GEOMETRY to its path)", tool));
     if (status != 0)
-      fail(scene, "geometry", fmt::format("blastsph-geometry rejected {} (exit code {}):\n{}", o.geometry, status, read_all(log)));
+      fail(scene, "geometry", fmt::format("blastsph-geometry rejected {} (exit code {}):\n{}", o.geometry, status, read_file(log)));
     walls = dir / "walls.txt";
   }
   WallGeometry g;

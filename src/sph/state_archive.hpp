@@ -9,8 +9,6 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
-#include <map>
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -31,14 +29,15 @@ class StateArchive {
   // mapped afresh, page faults and all, each time.
   static StateArchive saving(std::string reuse = {}) {
     reuse.clear();
-    return StateArchive(true, std::move(reuse));
+    return StateArchive(true, std::move(reuse), {});
   }
-  static StateArchive loading(std::string bytes) { return StateArchive(false, std::move(bytes)); }
+  // Reads `bytes` in place (no copy of a large state): they must outlive the archive.
+  static StateArchive loading(std::string_view bytes) { return StateArchive(false, {}, bytes); }
 
   bool is_loading() const { return !save_; }
   const std::string& bytes() const { return buf_; }
   std::string release() { return std::move(buf_); }
-  bool at_end() const { return pos_ == buf_.size(); }
+  bool at_end() const { return pos_ == in_.size(); }
 
   // Marks where a piece's state begins; loading, the name read must be the one expected.
   void section(std::string_view name) {
@@ -65,21 +64,21 @@ class StateArchive {
   }
 
  private:
-  StateArchive(bool save, std::string bytes) : save_(save), buf_(std::move(bytes)) {}
+  StateArchive(bool save, std::string out, std::string_view in) : save_(save), buf_(std::move(out)), in_(in) {}
 
   void raw(void* p, std::size_t n) {
     if (save_) {
       buf_.append(static_cast<const char*>(p), n);
       return;
     }
-    if (n > buf_.size() - pos_) throw StateMismatch("the checkpoint ends inside the state of " + where_);
-    std::memcpy(p, buf_.data() + pos_, n);
+    if (n > in_.size() - pos_) throw StateMismatch("the checkpoint ends inside the state of " + where_);
+    std::memcpy(p, in_.data() + pos_, n);
     pos_ += n;
   }
   std::uint64_t count(std::size_t n) {
     std::uint64_t k = n;
     raw(&k, sizeof k);
-    if (!save_ && k > buf_.size()) throw StateMismatch("a size in the state of " + where_ + " is out of range");
+    if (!save_ && k > in_.size()) throw StateMismatch("a size in the state of " + where_ + " is out of range");
     return k;
   }
 
@@ -113,26 +112,10 @@ class StateArchive {
   void items(std::array<T, N>& a) {
     for (auto& x : a) one(x);
   }
-  template <class T>
-  void items(std::optional<T>& o) {
-    bool has = o.has_value();
-    raw(&has, sizeof has);
-    if (!save_) o = has ? std::optional<T>(T{}) : std::nullopt;
-    if (has) one(*o);
-  }
-  template <class K, class V>
-  void items(std::map<K, V>& m) {
-    std::vector<std::pair<K, V>> flat(m.begin(), m.end());
-    flat.resize(count(flat.size()));
-    for (auto& [k, x] : flat) {
-      one(k);
-      one(x);
-    }
-    if (!save_) m = std::map<K, V>(flat.begin(), flat.end());
-  }
 
   bool save_;
-  std::string buf_;
+  std::string buf_;      // saving: what was written
+  std::string_view in_;  // loading: what is read
   std::size_t pos_ = 0;
   std::string where_ = "the header";
 };
