@@ -16,8 +16,10 @@ add_library(blastsph_core STATIC
   diagnostics/riemann_exact.cpp
   diagnostics/sedov_exact.cpp
   diagnostics/two_shock_theory.cpp
+  finite_volume/muscl_hancock.cpp
   sph/vector_isa.cpp
   sim/evaluator.cpp
+  sim/finite_volume_scene.cpp
   sim/glass_tile.cpp
   sim/initial_conditions.cpp
   sim/pair_forces_cubic_spline_1d.cpp
@@ -53,6 +55,7 @@ add_library(blastsph_io STATIC
   io/diagnostics.cpp
   io/obstacle_loader.cpp
   io/progress_reporter.cpp
+  io/reference_run.cpp
   io/run_directory.cpp
   io/scene_parser.cpp
   io/scene_writer.cpp

@@ -20,6 +20,7 @@ blastsph_test(boundaries_tests boundaries/skew_gradient_walls_test.cpp boundarie
 blastsph_test(diagnostics_tests diagnostics/riemann_exact_test.cpp diagnostics/sedov_exact_test.cpp
               diagnostics/two_shock_theory_test.cpp diagnostics/stillness_test.cpp
               diagnostics/kingery_bulmash_test.cpp diagnostics/blast_comparison_test.cpp)
+blastsph_test(finite_volume_tests finite_volume/muscl_hancock_test.cpp)
 blastsph_test(io_tests io/scene_validation_test.cpp io/scene_writer_test.cpp io/scene_fuzz_test.cpp io/cli_test.cpp
               io/output_doc_test.cpp)
 blastsph_test(integration_tests integration/sod_test.cpp integration/determinism_test.cpp integration/guard_test.cpp
@@ -36,7 +37,7 @@ target_include_directories(long_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gtest_discover_tests(long_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3600 LABELS long)
 add_dependencies(long_tests blastsph)
 
-foreach(t sph_tests physics_tests materials_tests boundaries_tests diagnostics_tests io_tests integration_tests long_tests)
+foreach(t sph_tests physics_tests materials_tests boundaries_tests diagnostics_tests finite_volume_tests io_tests integration_tests long_tests)
   target_compile_definitions(${t} PRIVATE BLASTSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                           BLASTSPH_BINARY="$<TARGET_FILE:blastsph>")
 endforeach()
@@ -66,16 +67,21 @@ add_test(NAME paraview_run_trap
 add_test(NAME paraview_run_unprotected
          COMMAND blastsph run ${PROJECT_SOURCE_DIR}/cases/planar/unprotected_1d.toml --out ${pv_dir}/unprotected
                  --overwrite --quiet --set resolution.spacing=8e-3)
+add_test(NAME paraview_run_unprotected_reference
+         COMMAND blastsph reference ${PROJECT_SOURCE_DIR}/cases/planar/unprotected_1d.toml
+                 --out ${pv_dir}/unprotected_reference --overwrite --cells 1000)
 add_test(NAME paraview_run_blast
          COMMAND blastsph run ${PROJECT_SOURCE_DIR}/cases/explosives/free_air_hemisphere.toml --out ${pv_dir}/free_air
                  --overwrite --quiet --set resolution.spacing=2e-2 --set scene.end_time=1.2e-3 --set output.interval=0)
-set_tests_properties(paraview_run_trap paraview_run_unprotected paraview_run_blast PROPERTIES FIXTURES_SETUP paraview_runs)
+set_tests_properties(paraview_run_trap paraview_run_unprotected paraview_run_unprotected_reference paraview_run_blast
+                     PROPERTIES FIXTURES_SETUP paraview_runs)
 add_test(NAME paraview_state_renders
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/paraview/state_renders.py ${pv_dir}/aqueous_foam_trap
                  ${pv_dir}/state_png 2)
 add_test(NAME paraview_scripts
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/paraview/scripts_run.py ${PROJECT_SOURCE_DIR}/paraview
-                 ${pv_dir}/scripts ${pv_dir}/aqueous_foam_trap ${pv_dir}/unprotected ${pv_dir}/free_air)
+                 ${pv_dir}/scripts ${pv_dir}/aqueous_foam_trap ${pv_dir}/unprotected ${pv_dir}/free_air
+                 ${pv_dir}/unprotected_reference)
 set_tests_properties(paraview_state_renders paraview_scripts PROPERTIES FIXTURES_REQUIRED paraview_runs TIMEOUT 600)
 
 add_subdirectory(geometry)

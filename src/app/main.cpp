@@ -1,5 +1,5 @@
-// blastsph command line: run, check. Exit codes: 0 done, 1 internal or I/O error,
-// 2 bad input (scene, options, output directory), 3 the run went unstable, 128 + the
+// blastsph command line: run, study, check, reference. Exit codes: 0 done, 1 internal or I/O
+// error, 2 bad input (scene, options, output directory), 3 the run went unstable, 128 + the
 // signal's number when SIGINT, SIGTERM or SIGHUP stopped it (130, 143, 129).
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +15,7 @@
 #include "app/malloc_tuning.hpp"
 #include "app/stop_signals.hpp"
 #include "io/obstacle_loader.hpp"
+#include "io/reference_run.hpp"
 #include "io/run_directory.hpp"
 #include "io/scene_parser.hpp"
 #include "io/study.hpp"
@@ -102,6 +103,33 @@ int run_study_command(const std::string& scene_path, const std::vector<double>& 
   }
 }
 
+int run_reference_command(const bsph::Scene& scene, const std::string& out_dir, std::size_t cells, bool overwrite) {
+  bsph::ReferenceRunOptions opt;
+  opt.out = out_dir.empty() ? std::filesystem::path("out") / (scene.info.name + "_reference") : std::filesystem::path(out_dir);
+  opt.cells = cells;
+  opt.overwrite = overwrite;
+  try {
+    std::vector<std::string> report;
+    const auto s = bsph::run_reference(scene, opt, &report);
+    fmt::print("blastsph: {} reference done: {} cells of {:.4g} m, {} steps to t = {:.6g} s, wall {:.3g} s\n",
+               scene.info.name, s["cells"].get<long>(), s["cell_width_m"].get<double>(), s["steps"].get<long>(),
+               s["time_reached"].get<double>(), s["wall_s"].get<double>());
+    for (const auto& line : report) fmt::print("{}\n", line);
+    fmt::print("  output: {} (profiles.csv, gauges.csv, wall_load.csv as a run writes them)\n",
+               (opt.out / "summary.json").string());
+  } catch (const bsph::OutputDirError& e) {
+    fmt::print(stderr, "blastsph: {}\n", e.what());
+    return exit_bad_input;
+  } catch (const std::invalid_argument& e) {  // what the grid cannot solve, or a state it cannot start from
+    fmt::print(stderr, "blastsph: {}\n", e.what());
+    return exit_bad_input;
+  } catch (const std::runtime_error& e) {  // the grid's state became inadmissible
+    fmt::print(stderr, "blastsph: the reference went unstable: {}; nothing was written\n", e.what());
+    return exit_unstable;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -170,6 +198,19 @@ int main(int argc, char** argv) {
   study->add_flag("--overwrite", overwrite, "Replace the files of an earlier study in the output directory");
   study->add_flag("--quiet,-q", quiet, "No progress display for the single runs");
 
+  std::size_t reference_cells = 0;
+  auto* reference = app.add_subcommand(
+      "reference", "Solve a 1D scene on a fine finite-volume grid (MUSCL-Hancock, HLLC): a converged answer to compare "
+                   "a run with (docs/validation.md)");
+  reference->add_option("scene", scene_path, "Scene file (TOML), 1D, one material")->required();
+  reference->add_option("--cells", reference_cells,
+                        fmt::format("Grid cells (default: {} per particle spacing of the scene)",
+                                    bsph::finite_volume_cells_per_spacing))
+      ->check(CLI::PositiveNumber);
+  reference->add_option("--set", overrides, "Override a scene value by its dotted key (as for run)")->take_all();
+  reference->add_option("--out,-o", out_dir, "Output directory (default: out/<scene name>_reference)");
+  reference->add_flag("--overwrite", overwrite, "Replace the files of an earlier run in the output directory");
+
   auto* check = app.add_subcommand("check", "Validate a scene without running it");
   check->add_option("scene", scene_path, "Scene file (TOML)")->required();
   check->add_option("--set", overrides, "Override a scene value by its dotted key (as for run)")->take_all();
@@ -211,6 +252,8 @@ int main(int argc, char** argv) {
   }
 
   for (const auto& w : scene.warnings) spdlog::warn("{}: warning: {}", scene_path, w);
+
+  if (reference->parsed()) return run_reference_command(scene, out_dir, reference_cells, overwrite);
 
   if (check->parsed()) {
     std::size_t particles = 0;

@@ -2,14 +2,27 @@
 // Open faces on the x axis: an inflow buffer at x_min and an outflow buffer at x_max.
 //
 // Inflow (paper Sec. II D 1): columns of buffer particles across the face fill a layer
-// `depth` deep outside it. They move with the prescribed velocity
-// v_in(t) and carry the prescribed state (rho, p, v) of boundaries/inflow_profile.hpp; the
+// `depth` deep outside it. They carry the state of the face and move with its velocity; the
 // fluid sees them as neighbours (they are injected with the ghosts, never solved). A column
-// that crosses the face becomes fluid; a new column is started upstream whenever the last
-// one has moved one spacing in. Particles keep the ambient lattice's mass m = rho0 dx^d; in
-// 2D a column has H / sqrt(m / rho_in(t)) rows, so the inflow arrives with its particles about
-// equally far apart along and across the face, and its spacing along x carries the rest. Fluid particles that move out through the face
-// leave the run (the buffer holds the prescribed state there).
+// that crosses the face becomes fluid, and a new column is started upstream whenever the last
+// one has moved one spacing in; while the face state flows out, fluid that crosses the face
+// leaves the run and new columns are started at the face as the buffer moves out. Particles
+// keep the ambient lattice's mass m = rho0 dx^d; in 2D a column has H / sqrt(m / rho) rows, so
+// the buffer's particles are about equally far apart along and across the face, and its
+// spacing along x carries the rest.
+//
+// The face state. The paper gives the buffer the prescribed state of
+// boundaries/inflow_profile.hpp (Eqs. 38-40) at all times (`face_state` empty). That holds
+// the gas at the face to the prescribed velocity even where the flow inside has turned: once
+// the blast has passed, the gas that flows back out through the face meets buffer particles
+// at rest at p0 and is held back, and a compression runs into the domain. With `face_state`
+// (the default assembly, docs/decisions.md "The inflow face") the buffer takes the state a
+// Godunov scheme sees at the face: the exact Riemann problem between the prescribed state
+// outside and the fluid's mean state within one support of the face, sampled at x/t = 0. It
+// is the prescribed state while that flows in supersonically, and otherwise lets the waves
+// that reach the face from inside leave: a characteristic condition in its nonlinear form,
+// which a finite-volume solver with the prescribed state in its ghost cells has too
+// (`blastsph reference`).
 //
 // Outflow: a fluid particle that crosses x_max becomes an outflow buffer particle: it stops
 // being evolved, still stands as a neighbour of the fluid behind it, and is dropped a depth
@@ -30,6 +43,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <vector>
 
 #include "boundaries/boundary.hpp"
@@ -43,6 +58,7 @@ namespace bsph {
 struct OpenBufferCounts {
   std::size_t entered = 0, absorbed = 0, left = 0;  // particles
   double mass_in = 0.0, mass_out = 0.0;             // into the fluid; out of it (either face)
+  std::size_t face_fallbacks = 0;                   // full steps the face state had no solution
 };
 
 template <int D>
@@ -55,6 +71,11 @@ class OpenBuffers final : public Boundary<D> {
     double depth = 0.0;                    // buffer depth, m
     double eta = 2.0;                      // h = eta V^(1/d)
     InflowSpec inflow_spec;
+    // The state at the face from the prescribed one outside and the fluid's inside (empty:
+    // the prescribed state itself, the paper's buffer). It returns nothing where the face
+    // has no state (a vacuum there): the buffer then keeps the prescribed state, and the
+    // run counts it.
+    std::function<std::optional<InflowState>(const InflowState& outside, const InflowState& inside)> face_state;
     int material = 0;                      // of the inflow
     const Eos* eos = nullptr;              // of the inflow's material
     const MaterialTable* materials = nullptr;
@@ -99,8 +120,11 @@ class OpenBuffers final : public Boundary<D> {
       const double shift = displacement(t_, t);
       for (auto& col : columns_) col.x += shift;
       for (auto& q : out_) q.x[0] += v_face_ * (t - t_);
+      t_ = t;
+      // The fluid's pressures are evaluated from the first step on; the face starts
+      // with the prescribed state.
+      if (cfg_.inflow) measure_inside(P);
     }
-    t_ = t;
     if (cfg_.inflow) exchange_inflow(P, t);
     if (cfg_.outflow) exchange_outflow(P);
   }
@@ -110,7 +134,7 @@ class OpenBuffers final : public Boundary<D> {
     std::size_t g = P.size();
     P.resize(g + buffer_particles());  // once: every field grows together
     if (cfg_.inflow && !columns_.empty()) {
-      const InflowState s = inflow_state(cfg_.inflow_spec, t);
+      const InflowState s = face_at(t);
       const double shift = displacement(t_, t);
       const double n = s.rho / mass_, u = cfg_.eos->internal_energy(s.rho, s.p);
       const double c = cfg_.eos->evaluate(s.rho, u).c, h = cfg_.eta * std::pow(1.0 / n, 1.0 / D);
@@ -137,7 +161,7 @@ class OpenBuffers final : public Boundary<D> {
   const OpenBufferCounts& counts() const { return counts_; }
   void persist(StateArchive& ar) override {
     ar.section("open faces");
-    ar(next_id_, mass_, started_, t_, columns_, out_, p_ref_, v_ref_, v_face_, counts_);
+    ar(next_id_, mass_, started_, t_, columns_, out_, p_ref_, v_ref_, v_face_, inside_, has_inside_, counts_);
   }
   std::size_t buffer_particles() const {
     std::size_t count = out_.size();
@@ -157,45 +181,72 @@ class OpenBuffers final : public Boundary<D> {
     std::size_t rows;  // particles across the face
   };
 
-  // In 2D a column started at time t has as many rows as keep its particles about as far
-  // apart across the face as along it, sqrt(m / rho_in(t)): a compressed inflow stays
-  // isotropic (rows of the ambient spacing would leave the kernel about one row wide).
-  std::size_t rows_at(double t) const {
+  // In 2D a column of density rho has as many rows as keep its particles about as far
+  // apart across the face as along it, sqrt(m / rho): a compressed inflow stays isotropic
+  // (rows of the ambient spacing would leave the kernel about one row wide).
+  std::size_t rows_at(double rho) const {
     if constexpr (D == 1) return 1;
-    const double s = std::sqrt(mass_ / inflow_state(cfg_.inflow_spec, t).rho);
+    const double s = std::sqrt(mass_ / rho);
     return std::max<std::size_t>(1, static_cast<std::size_t>(std::llround((cfg_.hi[D - 1] - cfg_.lo[D - 1]) / s)));
   }
   double row_y(std::size_t r, std::size_t rows) const {
     if constexpr (D == 1) return 0.0;
     return cfg_.lo[D - 1] + (static_cast<double>(r) + 0.5) * (cfg_.hi[D - 1] - cfg_.lo[D - 1]) / static_cast<double>(rows);
   }
-  // Spacing along x of a column of `rows` started at time t: its particles hold mass m.
-  double column_spacing(double t, std::size_t rows) const {
+  // Spacing along x of a column of `rows` at density rho: its particles hold mass m.
+  double column_spacing(double rho, std::size_t rows) const {
     const double dy = D == 1 ? 1.0 : (cfg_.hi[D - 1] - cfg_.lo[D - 1]) / static_cast<double>(rows);
-    return mass_ / (inflow_state(cfg_.inflow_spec, t).rho * dy);
+    return mass_ / (rho * dy);
   }
 
-  // Integral of v_in over [a, b] (Simpson; steps are short against the profile's time scale).
+  // The buffer's state at time t: the prescribed state, or the face's between it and the
+  // fluid's state inside as last measured (at the last full step).
+  InflowState face_at(double t) const {
+    const InflowState outside = inflow_state(cfg_.inflow_spec, t);
+    if (!cfg_.face_state || !has_inside_) return outside;
+    return cfg_.face_state(outside, inside_).value_or(outside);
+  }
+
+  // The mean state of the inflow's material within one support (2h) of the face.
+  void measure_inside(const Particles<D>& P) {
+    double rho = 0.0, v = 0.0, p = 0.0;
+    std::size_t count = 0;
+    const double x0 = cfg_.lo[0];
+    for (std::size_t i = 0; i < P.n_real; ++i)
+      if (P.x[0][i] < x0 + 2.0 * P.h[i] && P.material[i] == cfg_.material) {
+        rho += P.rho[i], v += P.v[0][i], p += P.p[i];
+        ++count;
+      }
+    has_inside_ = count > 0;
+    if (!has_inside_) return;
+    const double k = 1.0 / static_cast<double>(count);
+    inside_ = {rho * k, p * k, v * k};
+    if (cfg_.face_state && !cfg_.face_state(inflow_state(cfg_.inflow_spec, t_), inside_)) ++counts_.face_fallbacks;
+  }
+
+  // Integral of the face velocity over [a, b] (Simpson; steps are short against the
+  // profile's time scale).
   double displacement(double a, double b) const {
     if (b <= a) return 0.0;
-    const auto v = [&](double t) { return inflow_state(cfg_.inflow_spec, t).v; };
+    const auto v = [&](double t) { return face_at(t).v; };
     return (b - a) / 6.0 * (v(a) + 4.0 * v(0.5 * (a + b)) + v(b));
   }
 
-  void start(const Particles<D>& P, double t) {
+  void start(const Particles<D>& P, double t) {  // before the first evaluation
     started_ = true;
     t_ = t;
     if (cfg_.outflow) prefill_outflow(P);
     if (!cfg_.inflow) return;
-    const std::size_t rows = rows_at(t);
-    const double s = column_spacing(t, rows), x0 = cfg_.lo[0];
+    const double rho = face_at(t).rho;
+    const std::size_t rows = rows_at(rho);
+    const double s = column_spacing(rho, rows), x0 = cfg_.lo[0];
     for (double x = x0 - 0.5 * s; x > x0 - cfg_.depth; x -= s) columns_.push_back({x, rows});
   }
 
   void exchange_inflow(Particles<D>& P, double t) {
     const double x0 = cfg_.lo[0];
     // Columns past the face become fluid (columns_ is ordered downstream first).
-    const InflowState s = inflow_state(cfg_.inflow_spec, t);
+    const InflowState s = face_at(t);
     const double u = cfg_.eos->internal_energy(s.rho, s.p), n = s.rho / mass_;
     std::size_t k = 0;
     for (; k < columns_.size() && columns_[k].x >= x0; ++k) {
@@ -214,16 +265,25 @@ class OpenBuffers final : public Boundary<D> {
       }
     }
     columns_.erase(columns_.begin(), columns_.begin() + static_cast<std::ptrdiff_t>(k));
-    // Upstream: start columns while there is room, drop those that left the buffer.
+    // New columns where the buffer has room: upstream while it moves in, at the face while
+    // it moves out. Columns that left the buffer are dropped.
     const double floor = x0 - cfg_.depth;
+    const std::size_t rows = rows_at(s.rho);
+    const double spacing = column_spacing(s.rho, rows);
     if (s.v >= 0.0) {
-      const std::size_t rows = rows_at(t);
-      const double s = column_spacing(t, rows);
-      double last = columns_.empty() ? x0 + 0.5 * s : columns_.back().x;
-      while (last - s > floor) {
-        last -= s;
+      double last = columns_.empty() ? x0 + 0.5 * spacing : columns_.back().x;
+      while (last - spacing > floor) {
+        last -= spacing;
         columns_.push_back({last, rows});
       }
+    } else {
+      double first = columns_.empty() ? x0 - 0.5 * spacing - spacing : columns_.front().x;
+      std::vector<Column> fresh;
+      while (first + spacing < x0) {
+        first += spacing;
+        fresh.push_back({first, rows});
+      }
+      columns_.insert(columns_.begin(), fresh.rbegin(), fresh.rend());
     }
     while (!columns_.empty() && columns_.back().x <= floor) columns_.pop_back();
     // Fluid that moved out through the face leaves the run.
@@ -334,6 +394,8 @@ class OpenBuffers final : public Boundary<D> {
   std::vector<Frozen> out_;
   double p_ref_ = 0.0, v_ref_ = 0.0;  // the outflow's reference state (initial, at the face)
   double v_face_ = 0.0;               // the fluid's mean v_x at the outflow face
+  InflowState inside_{};              // the fluid's mean state at the inflow face
+  bool has_inside_ = false;
   OpenBufferCounts counts_;
 };
 

@@ -13,9 +13,18 @@
 #include <nlohmann/json.hpp>
 
 #include "diagnostics/positive_phase.hpp"
-#include "sim/scene.hpp"
 
 namespace bsph {
+
+// The gauges of an axisymmetric charge against the Kingery-Bulmash fits for a hemispherical
+// surface burst of TNT ([blast] in a scene): the charge's mass times its TNT
+// equivalence for pressure and for impulse gives the scaled distance of each gauge from
+// `center`.
+struct BlastSpec {
+  bool enabled = false;
+  double tnt_pressure = 0.0, tnt_impulse = 0.0;  // kg of TNT per kg of the charge
+  std::vector<double> center;                    // m, on the axis
+};
 
 struct GaugeBlast {
   std::string name;

@@ -33,7 +33,7 @@ namespace {
 // The files a run writes, its own and its diagnostics' (io/diagnostics.cpp), each possibly
 // under its temporary name; --overwrite removes only these, never anything else in DIR.
 bool is_run_file(const std::string& name) {
-  static const std::regex own(R"((particles(_\d+)?\.(pvd|vtp)|summary\.json|scene\.resolved\.toml|failure\.vtp|state\.py)(\.tmp\.\d+)?)");
+  static const std::regex own(R"((particles(_\d+)?\.(pvd|vtp)|summary\.json|scene\.resolved\.toml|failure\.vtp|state\.py|profiles\.csv)(\.tmp\.\d+)?)");
   static const std::regex temp(R"((.*)\.tmp\.\d+)");
   if (std::regex_match(name, own)) return true;
   std::smatch m;
@@ -258,6 +258,11 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
 }
 
 }  // namespace
+
+void remove_earlier_run(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::is_directory(dir, ec)) remove_run_files(dir);
+}
 
 void check_output_dir(const fs::path& out, bool overwrite) {
   std::error_code ec;

@@ -44,6 +44,9 @@ class StoppedRun : public std::runtime_error {
 // Checks that `out` may receive a run, before anything is created.
 void check_output_dir(const std::filesystem::path& out, bool overwrite);
 
+// Removes an earlier run's files from `dir` (only those, never anything else there).
+void remove_earlier_run(const std::filesystem::path& dir);
+
 // Runs the scene (or continues it from opt.restart; a checkpoint that does not fit throws
 // CheckpointError before anything is written) and returns the summary (also in out/summary.json); `report`, if given,
 // receives the lines of the console report the run's pieces wrote. A run that goes unstable

@@ -18,6 +18,7 @@
 #include "io/toml_reader.hpp"
 #include "materials/chapman_jouguet.hpp"
 #include "materials/eos_registry.hpp"
+#include "sim/finite_volume_scene.hpp"
 #include "sim/reference.hpp"
 #include "sim/simulation.hpp"
 
@@ -653,12 +654,14 @@ struct Parser {
     } else {
       p.uniform.rho = t->required_number("density", Bound::positive()).value_or(1.0);
       p.uniform.p = t->required_number("pressure", Bound::positive()).value_or(1.0);
-      p.uniform.v = t->required_number("velocity", Bound::non_negative()).value_or(0.0);
+      p.uniform.v = t->required_number("velocity", Bound::any()).value_or(0.0);
       p.rho0 = t->number_or("rho0", p.uniform.rho, Bound::positive());  // sets the particles' mass
       for (const char* k : friedlander_keys)
         if (t->has(k)) t->issue(k, "only for profile = \"friedlander\"");
     }
     in.depth_supports = t->number_or("depth", in.depth_supports, Bound::at_least(1.0));
+    const auto face_kind = t->string("face", {"riemann", "prescribed"}).value_or("riemann");
+    in.face = face_kind == "prescribed" ? InflowBoundarySpec::Face::Prescribed : InflowBoundarySpec::Face::Riemann;
     t->finish();
     s.inflow = in;
   }
@@ -889,9 +892,11 @@ struct Parser {
     auto t = root.table("reference");
     if (!t) return;
     const auto type =
-        t->string("type", {"none", "riemann", "wall_reflection", "oblique_reflection", "noh", "sedov", "advection"})
+        t->string("type", {"none", "riemann", "wall_reflection", "oblique_reflection", "noh", "sedov", "advection",
+                           "finite_volume"})
             .value_or("none");
     if (type == "advection") advection(*t);
+    if (type == "finite_volume") finite_volume(*t);
     if (type == "riemann" || type == "wall_reflection" || type == "oblique_reflection") {
       const std::size_t before = issues.issues().size();
       riemann(*t, type);
@@ -904,6 +909,20 @@ struct Parser {
     if (type == "oblique_reflection") oblique(*t);
     if (type == "noh" || type == "sedov") radial(*t, type == "noh");
     t->finish();
+  }
+
+  // The scene on the finite-volume grid, solved at the end of the run.
+  void finite_volume(TableReader& t) {
+    auto& ref = s.reference;
+    ref.kind = ReferenceSpec::Kind::FiniteVolume;
+    ref.cells = static_cast<std::size_t>(t.integer_or("cells", 0, Bound::at_least(4)));
+    if (s.domain.min.empty()) return t.mark_known("window");  // the domain's own issue is reported
+    ref.window = {s.domain.min[0], s.domain.max[0]};
+    if (auto w = t.numbers("window", 2)) {
+      if (!((*w)[1] > (*w)[0])) t.issue("window", "expected [x_lo, x_hi] with x_hi > x_lo");
+      ref.window = {(*w)[0], (*w)[1]};
+    }
+    if (auto why = finite_volume_unsupported(s)) t.issue("type", "the finite-volume reference cannot solve this scene: " + *why);
   }
 
   // Regions moving together through a periodic box at uniform pressure.

@@ -1,6 +1,7 @@
 #include "io/scene_writer.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <sstream>
 
@@ -145,7 +146,8 @@ std::string resolved_scene_toml(const Scene& s) {
                                      {"center", numbers(s.blast.center)}});
   if (s.inflow) {
     const InflowSpec& p = s.inflow->profile;
-    toml::table t{{"material", s.inflow->material}, {"p0", p.p0}, {"rho0", p.rho0}, {"depth", s.inflow->depth_supports}};
+    toml::table t{{"material", s.inflow->material}, {"p0", p.p0}, {"rho0", p.rho0}, {"depth", s.inflow->depth_supports},
+                  {"face", s.inflow->face == InflowBoundarySpec::Face::Riemann ? "riemann" : "prescribed"}};
     if (p.profile == InflowSpec::Profile::Uniform) {
       t.insert("profile", "uniform");
       t.insert("density", p.uniform.rho);
@@ -199,6 +201,12 @@ std::string resolved_scene_toml(const Scene& s) {
   switch (r.kind) {
     case ReferenceSpec::Kind::None: root.insert("reference", toml::table{{"type", "none"}}); break;
     case ReferenceSpec::Kind::Advection: root.insert("reference", toml::table{{"type", "advection"}}); break;
+    case ReferenceSpec::Kind::FiniteVolume: {
+      toml::table t{{"type", "finite_volume"}, {"window", numbers({r.window[0], r.window[1]})}};
+      if (r.cells > 0) t.insert("cells", static_cast<std::int64_t>(r.cells));
+      root.insert("reference", std::move(t));
+      break;
+    }
     case ReferenceSpec::Kind::Riemann:
     case ReferenceSpec::Kind::WallReflection:
     case ReferenceSpec::Kind::ObliqueReflection: {

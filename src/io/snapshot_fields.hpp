@@ -26,7 +26,7 @@ std::string snapshot_fields_markdown();
 // buffer (1 marks wall particles in geometry/walls.vtp).
 inline constexpr const char* kind_array_meaning =
     "always written: 0 fluid, 2 an open face's buffer particle (those of the last evaluation, written after the "
-    "fluid so that Threshold on `kind` selects either; their state is the prescribed inflow's); 1 marks wall "
-    "particles in `geometry/walls.vtp`";
+    "fluid so that Threshold on `kind` selects either; their state is the inflow face's, docs/decisions.md "
+    "\"The inflow face\"); 1 marks wall particles in `geometry/walls.vtp`";
 
 }  // namespace bsph

@@ -13,6 +13,8 @@
 #include "diagnostics/riemann_exact.hpp"
 #include "diagnostics/sedov_exact.hpp"
 #include "diagnostics/two_shock_theory.hpp"
+#include "sim/finite_volume_scene.hpp"
+#include "sim/simulation.hpp"
 
 namespace bsph {
 namespace {
@@ -402,6 +404,38 @@ ReferenceResult advection(const ReferenceSpec& ref, const Particles<D>& P, doubl
   return r;
 }
 
+// The scene itself on the finite-volume grid (sim/finite_volume_scene.hpp), solved to the
+// run's end time: the L1 norms against the grid's profile (linear between cell centres), and
+// the peak density over the window against the grid's, which a contact's spike (Woodward &
+// Colella's blasts) or a smeared shock moves.
+ReferenceResult finite_volume(const ReferenceSpec& ref, const Particles<1>& P, double t, const Scene& scene) {
+  ReferenceResult r;
+  r.kind = "finite_volume";
+  const MaterialTable materials = build_materials(scene);
+  fv::MusclHancock grid = finite_volume_grid(scene, materials, ref.cells);
+  grid.advance_to(t);
+  const Eos& eos = *materials[0].eos;
+  const ExactAt at = [&](double x) {
+    const fv::Primitive w = grid.at(std::clamp(x, scene.domain.min[0], scene.domain.max[0]));
+    return Exact{w.rho, w.u, w.p, eos.internal_energy(w.rho, w.p)};
+  };
+  const auto x = [&](std::size_t i) { return P.x[0][i]; };
+  const auto vx = [&](std::size_t i) { return P.v[0][i]; };
+  l1_norms<1>(P, x, vx, at, ref.window[0], ref.window[1], true, r);
+  double peak = 0.0, peak_grid = 0.0;
+  for (std::size_t i = 0; i < P.n_real; ++i)
+    if (P.x[0][i] >= ref.window[0] && P.x[0][i] <= ref.window[1]) peak = std::max(peak, P.rho[i]);
+  for (std::size_t i = 0; i < grid.cells(); ++i)
+    if (grid.centre(i) >= ref.window[0] && grid.centre(i) <= ref.window[1])
+      peak_grid = std::max(peak_grid, grid.primitive(i).rho);
+  r.metrics["peak_density"] = peak;
+  r.metrics["peak_density_exact"] = peak_grid;
+  r.metrics["peak_density_error_relative"] = peak / peak_grid - 1.0;
+  r.metrics["cells"] = static_cast<double>(grid.cells());
+  r.profile_csv = profile_csv(at, ref.window[0], ref.window[1], "x_m");
+  return r;
+}
+
 }  // namespace
 
 template <int D>
@@ -417,6 +451,11 @@ std::optional<ReferenceResult> evaluate_reference(const ReferenceSpec& ref, cons
     case ReferenceSpec::Kind::Sedov: return sedov_blast(ref, P, time, spacing);
     case ReferenceSpec::Kind::Advection:
       if (scene) return advection(ref, P, time, *scene);
+      return std::nullopt;
+    case ReferenceSpec::Kind::FiniteVolume:
+      if constexpr (D == 1) {
+        if (scene) return finite_volume(ref, P, time, *scene);
+      }
       return std::nullopt;
   }
   return std::nullopt;

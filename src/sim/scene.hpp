@@ -12,6 +12,7 @@
 
 #include "boundaries/box_domain.hpp"
 #include "boundaries/inflow_profile.hpp"
+#include "diagnostics/blast_comparison.hpp"
 #include "physics/conductivity_switch.hpp"
 #include "physics/viscosity_switch.hpp"
 #include "sph/kernel.hpp"
@@ -167,7 +168,11 @@ struct GasSpec {
 };
 
 struct ReferenceSpec {
-  enum class Kind { None, Riemann, WallReflection, ObliqueReflection, Noh, Sedov, Advection } kind = Kind::None;
+  enum class Kind { None, Riemann, WallReflection, ObliqueReflection, Noh, Sedov, Advection, FiniteVolume } kind =
+      Kind::None;
+  // FiniteVolume: the scene itself on the finite-volume grid (sim/finite_volume_scene.hpp),
+  // `cells` cells (0: 16 per particle spacing), over `window`.
+  std::size_t cells = 0;
   // Advection: the initial regions translated at `velocity` through a periodic box (every
   // region must move at that velocity); the L1 norms cover the whole box.
   std::vector<double> velocity;
@@ -203,6 +208,9 @@ struct ReferenceSpec {
 struct InflowBoundarySpec {
   std::string material;
   InflowSpec profile;
+  // The buffer's state: the Riemann problem's at the face between the prescribed state and
+  // the fluid (default), or the prescribed state itself (the paper's; docs/decisions.md).
+  enum class Face { Riemann, Prescribed } face = Face::Riemann;
   double depth_supports = 1.25;  // buffer depth in kernel supports (2h) of the ambient lattice
 };
 
@@ -247,15 +255,8 @@ struct StillnessSpec {
   double late_from = 0.0;  // s
 };
 
-// The gauges of an axisymmetric charge against the Kingery-Bulmash fits for a hemispherical
-// surface burst of TNT (diagnostics/blast_comparison.hpp): the charge's mass times its TNT
-// equivalence for pressure and for impulse gives the scaled distance of each gauge from
-// `center`.
-struct BlastSpec {
-  bool enabled = false;
-  double tnt_pressure = 0.0, tnt_impulse = 0.0;  // kg of TNT per kg of the charge
-  std::vector<double> center;                    // m, on the axis
-};
+// [blast]: BlastSpec (diagnostics/blast_comparison.hpp).
+
 
 // A pressure gauge: the kernel-interpolated pressure at a fixed point, every step.
 struct GaugeSpec {

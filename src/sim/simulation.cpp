@@ -10,6 +10,7 @@
 #include "boundaries/open_buffers.hpp"
 #include "boundaries/skew_gradient_walls.hpp"
 #include "materials/eos_registry.hpp"
+#include "sim/riemann_face.hpp"
 
 namespace bsph {
 
@@ -90,6 +91,7 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* 
     oc.depth = (scene.inflow ? scene.inflow->depth_supports : 1.25) * 2.0 * scene.kernel.eta * scene.spacing;
     if (scene.inflow) {
       oc.inflow_spec = scene.inflow->profile;
+      if (scene.inflow->face == InflowBoundarySpec::Face::Riemann) oc.face_state = riemann_face(oc.inflow_spec.gamma);
       for (std::size_t k = 0; k < scene.materials.size(); ++k)
         if (scene.materials[k].name == scene.inflow->material) {
           oc.material = static_cast<int>(k);
@@ -100,7 +102,8 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* 
     oc.alpha0 = scene.viscosity.alpha_start;
     oc.kappa0 = scene.conductivity.kappa_start;
     list.push_back(std::make_unique<OpenBuffers<D>>(oc, static_cast<std::int64_t>(P.n_real)));
-    sim->notes.push_back(fmt::format("open faces: {}{}buffer depth {:.4g} m", oc.inflow ? "inflow at x_min, " : "",
+    sim->notes.push_back(fmt::format("open faces: {}{}buffer depth {:.4g} m",
+                                     oc.inflow ? (oc.face_state ? "inflow at x_min (Riemann face), " : "inflow at x_min, ") : "",
                                      oc.outflow ? "outflow at x_max, " : "", oc.depth));
   }
 

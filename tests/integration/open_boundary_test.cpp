@@ -6,7 +6,10 @@
 //  - a uniform state loads a wall with exactly (p - p0) A; behind a reflected shock the load
 //    is the Rankine-Hugoniot reflected pressure;
 //  - the planar base case at its coarsest resolution: t_a, f_max and I_w(2 ms) within the
-//    bounds of its convergence runs; the 2D scene agrees with the 1D one.
+//    bounds of its convergence runs; the 2D scene agrees with the 1D one;
+//  - gas flows out through the inflow face: a steady outflow leaves at its own rate, and the
+//    planar case's domain holds the finite-volume reference's mass and energy at 2 ms with
+//    the Riemann face, not with the paper's prescribed buffer.
 // Bounds: docs/validation.md, "Open boundaries and the planar base case (cases/planar/)";
 // they are the measured values + 10 % unless said otherwise. Every test runs with both
 // integrators (time.integrator), the leapfrog against the predictor-corrector's bounds
@@ -16,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/reference_run.hpp"
 #include "support/scene_run.hpp"
 #include "support/stepper.hpp"
 
@@ -196,13 +200,100 @@ TEST_P(PlanarBaseCase, TwoDimensionalRunAgreesWithTheOneDimensional) {
 TEST_P(OpenBoundary, MultimassTradesNoMassWithTheInflowBuffer) {
   const auto s = run_case("cases/planar/polystyrene_foam_barrier_1d.toml", {"resolution.spacing=1.2e-2"});
   ASSERT_EQ(s["status"], "completed");
-  // The leapfrog's bound is ten times its measured 1.5e-10: a particle that leaves between
+  // The leapfrog's bound is ten times its measured 3.1e-8: a particle that leaves between
   // steps takes its half of a pair's last mass trade with it, while its partner's half comes
   // in the next first kick (docs/decisions.md, "The leapfrog as the default, the
-  // paper's predictor-corrector one key away").
-  const double bound = GetParam() == "leapfrog" ? 1.5e-9 : 1e-12;
+  // paper's predictor-corrector one key away"). With the paper's prescribed buffer it was
+  // 1.5e-10: that buffer held the outflow back, so the gas that left traded little; through
+  // the Riemann face the outflow leaves at its own speed, trading as it goes.
+  const double bound = GetParam() == "leapfrog" ? 3e-7 : 1e-12;
   RecordProperty("mass_balance_relative", std::to_string(s["open_boundaries"]["mass_balance_relative"].get<double>()));
   EXPECT_LT(std::abs(s["open_boundaries"]["mass_balance_relative"].get<double>()), bound);
+}
+
+// A uniform stream flows out through the inflow face, whose outside state is the same: the
+// Riemann face state is the stream's, the buffer moves out with it and new columns start at
+// the face. Over 0.5 ms (before the mirror's rarefaction arrives) the domain loses rho v t to
+// within one particle and the stream near the face stays uniform. Bounds: the measured
+// deviations (3.4e-4 in p, 1.04e-3 in v, both integrators) about tripled.
+TEST_P(OpenBoundaries, SteadyOutflowLeavesThroughTheInflowFace) {
+  const std::string scene = R"(
+[scene]
+name = "outflow_through_inflow_face"
+dimension = 1
+end_time = 5.0e-4
+[domain]
+min = [0.0]
+max = [1.0]
+boundary = { x_min = "inflow", x_max = "mirror" }
+[resolution]
+spacing = 4.0e-3
+[[material]]
+name = "air"
+eos = "ideal_gas"
+preset = "air"
+[[region]]
+material = "air"
+box = { min = [0.0], max = [1.0] }
+density = 1.0
+pressure = 1.0e5
+velocity = [-100.0]
+[inflow]
+material = "air"
+profile = "uniform"
+density = 1.0
+pressure = 1.0e5
+velocity = -100.0
+)";
+  test::Stepper<1> st(scene, with({}));
+  while (st.time() < 5e-4) st.step(1);
+  const auto& P = st.P();
+  double mass = 0.0, worst_p = 0.0, worst_v = 0.0;
+  for (std::size_t i = 0; i < P.n_real; ++i) {
+    mass += P.m[i];
+    if (P.x[0][i] > 0.3) continue;
+    worst_p = std::max(worst_p, std::abs(P.p[i] / 1e5 - 1.0));
+    worst_v = std::max(worst_v, std::abs(P.v[0][i] / -100.0 - 1.0));
+  }
+  RecordProperty("worst_pressure_deviation", std::to_string(worst_p));
+  RecordProperty("worst_velocity_deviation", std::to_string(worst_v));
+  EXPECT_NEAR(mass, 1.0 - 100.0 * st.time(), 1.0 * 4e-3 + 1e-12);
+  EXPECT_LT(worst_p, 1e-3);
+  EXPECT_LT(worst_v, 3e-3);
+}
+
+// The planar base case at 4e-3 against the finite-volume reference (`blastsph reference`,
+// 4000 cells): the mass and total energy in [0, 1] m at 2 ms. With the Riemann face the
+// measured errors are +3.77 % and +6.25 % (against 16000 cells; 4000 cells move the
+// reference by 1e-4), converging at first order with dx (docs/validation.md, "The late
+// planar flow against the finite-volume reference"); bounds about 1.3x those. The paper's
+// prescribed buffer holds the outflow back: +12.6 % and +18.1 % measured, and the test shows
+// the check firing on it.
+TEST(PlanarBaseCase, DomainHoldsTheFiniteVolumeReferenceMassAndEnergy) {
+  test::TempDir dir("reference");
+  ReferenceRunOptions opt;
+  opt.out = dir / "reference";
+  opt.cells = 4000;
+  const auto ref = run_reference(parse_scene_file(test::source_path("cases/planar/unprotected_1d.toml"), {}), opt, nullptr);
+  ASSERT_EQ(ref["status"], "completed");
+  ASSERT_EQ(ref["boundary_fallbacks"].get<long>(), 0);
+  auto errors = [&](const std::string& face) {
+    const auto s = test::run_case("cases/planar/unprotected_1d.toml", {"inflow.face=\"" + face + "\""});
+    EXPECT_EQ(s["status"], "completed");
+    const auto& c = s["conservation"];
+    const auto& r = ref["conservation"];
+    const double dm = c["mass"]["final"].get<double>() / r["mass"]["final"].get<double>() - 1.0;
+    const double de = c["energy"]["final"].get<double>() / r["energy"]["final"].get<double>() - 1.0;
+    RecordProperty(face + "_mass_error", std::to_string(dm));
+    RecordProperty(face + "_energy_error", std::to_string(de));
+    return std::pair{dm, de};
+  };
+  const auto [dm, de] = errors("riemann");
+  EXPECT_LT(std::abs(dm), 0.05);
+  EXPECT_LT(std::abs(de), 0.08);
+  const auto [pm, pe] = errors("prescribed");
+  EXPECT_GT(pm, 0.10);
+  EXPECT_GT(pe, 0.15);
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, OpenBoundaries, testing::Values("predictor_corrector", "leapfrog"));

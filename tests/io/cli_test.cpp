@@ -2,6 +2,7 @@
 // directory left behind by a rejected scene.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -326,6 +327,45 @@ TEST(Cli, RunWritesItsDirectoryAndRefusesToOverwriteIt) {
   EXPECT_TRUE(std::filesystem::exists(out / "my_notes.txt"));  // only the run's own files are replaced
   for (const auto& e : std::filesystem::directory_iterator(out))
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << "leftover temporary " << e.path();
+}
+
+// `blastsph reference`: a 1D scene on the finite-volume grid writes what a run writes (the
+// same summary tables and CSVs, plus profiles.csv at the output times) and, like a run,
+// refuses to overwrite without --overwrite; a scene the grid cannot solve (2D, two
+// materials) is bad input that names the reason and creates nothing.
+TEST(Cli, ReferenceWritesARunsFilesAndRefusesWhatAGridCannotSolve) {
+  test::TempDir dir("cli");
+  const auto out = dir / "reference";
+  const std::string args =
+      "reference " + test::source_path("cases/planar/unprotected_1d.toml") + " --out " + out.string() + " --cells 400";
+  const auto r = run(args);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("400 cells"), std::string::npos) << r.output;
+  for (const char* f : {"summary.json", "scene.resolved.toml", "profiles.csv", "gauges.csv", "wall_load.csv"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  const auto summary = nlohmann::json::parse(test::read_text((out / "summary.json").string()));
+  EXPECT_EQ(summary["kind"], "finite_volume_reference");
+  EXPECT_EQ(summary["cells"], 400);
+  for (const char* key : {"conservation", "gauges", "wall_load"}) EXPECT_TRUE(summary.contains(key)) << key;
+  // One profile at t = 0 and one per output interval (2.5e-4 s to 2 ms), 400 cells each.
+  const std::string profiles = test::read_text((out / "profiles.csv").string());
+  EXPECT_EQ(std::count(profiles.begin(), profiles.end(), '\n'), 1 + 9 * 400);
+  const auto again = run(args);
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.output.find("--overwrite"), std::string::npos) << again.output;
+  EXPECT_EQ(run(args + " --overwrite").code, 0);
+
+  const auto two_d = dir / "two_d";
+  const auto r2 = run("reference " + test::source_path("cases/sod_2d.toml") + " --out " + two_d.string());
+  EXPECT_EQ(r2.code, 2) << r2.output;
+  EXPECT_NE(r2.output.find("it is 2D"), std::string::npos) << r2.output;
+  EXPECT_FALSE(std::filesystem::exists(two_d));
+  const auto mixed = dir / "mixed";
+  const auto r3 = run("reference " + test::source_path("cases/materials/air_polystyrene_tube.toml") + " --out " +
+                      mixed.string());
+  EXPECT_EQ(r3.code, 2) << r3.output;
+  EXPECT_NE(r3.output.find("two materials"), std::string::npos) << r3.output;
+  EXPECT_FALSE(std::filesystem::exists(mixed));
 }
 
 }  // namespace

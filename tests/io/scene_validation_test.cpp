@@ -207,6 +207,12 @@ TEST(SceneValidation, OpenFacesAndTheirTables) {
   EXPECT_NE(no_table.find("inflow: missing; expected an [inflow] table"), std::string::npos) << no_table;
   const auto stray = issues_of(good + "[inflow]\nmaterial = \"air\"\n");
   EXPECT_NE(stray.find("needs domain.boundary.x_min = \"inflow\""), std::string::npos) << stray;
+  const std::vector<std::string> inflow_face{"domain.boundary={x_min=\"inflow\",x_max=\"mirror\"}"};
+  const auto bad_face = issues_of(good + "[inflow]\nmaterial = \"air\"\nface = \"ghost\"\n", inflow_face);
+  EXPECT_NE(bad_face.find("inflow.face"), std::string::npos) << bad_face;
+  EXPECT_NE(bad_face.find("\"riemann\""), std::string::npos) << bad_face;
+  EXPECT_EQ(parse_scene_text(good + "[inflow]\nmaterial = \"air\"\n", "good.toml", inflow_face).inflow->face,
+            InflowBoundarySpec::Face::Riemann);
   const auto wall = issues_of(good + "[wall_load]\nface = \"x_max\"\n");
   EXPECT_NE(wall.find("wall_load.p0: missing"), std::string::npos) << wall;
   const Scene ok = parse_scene_text(good + "[wall_load]\np0 = 0.5\nheight = 0.12\n", "good.toml");

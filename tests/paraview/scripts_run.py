@@ -1,6 +1,6 @@
 """ctest: each paraview/ script runs on tiny runs' output and writes what its --help promises.
 
-    /usr/bin/python3 scripts_run.py PARAVIEW_DIR OUT_DIR TRAP_RUN UNPROTECTED_RUN BLAST_RUN"""
+    /usr/bin/python3 scripts_run.py PARAVIEW_DIR OUT_DIR TRAP_RUN UNPROTECTED_RUN BLAST_RUN UNPROTECTED_REFERENCE"""
 import csv
 import os
 import sys
@@ -20,9 +20,9 @@ def rows(path):
 
 
 def main():
-    pv, out, trap, flat, blast = sys.argv[1:6]
+    pv, out, trap, flat, blast, flat_ref = sys.argv[1:7]
     os.makedirs(out, exist_ok=True)
-    for script in ("wall_loads.py", "gauges.py", "table.py", "blast.py"):
+    for script in ("wall_loads.py", "gauges.py", "table.py", "blast.py", "reference_compare.py"):
         assert "usage" in run([PY, os.path.join(pv, script), "--help"]).lower(), script
     assert "usage" in run(pvtest.PVBATCH + [os.path.join(pv, "fields.py"), "--help"]).lower()
 
@@ -68,6 +68,19 @@ def main():
     pvtest.not_blank(os.path.join(out, "blast.png"))
     refused = pvtest.run_failing([PY, os.path.join(pv, "blast.py"), flat, "--png", os.path.join(out, "no.png")])
     assert "blast" in refused, refused
+
+    # reference_compare.py: the run's errors against `blastsph reference` are those of the two
+    # summaries; a run directory that is not a reference is refused (exit 2).
+    run([PY, os.path.join(pv, "reference_compare.py"), flat, "--reference", flat_ref,
+         "--csv", os.path.join(out, "reference.csv"), "--png", os.path.join(out, "reference.png")])
+    e = rows(os.path.join(out, "reference.csv"))
+    ms = json.load(open(os.path.join(flat, "summary.json")))["conservation"]["mass"]["final"]
+    mr = json.load(open(os.path.join(flat_ref, "summary.json")))["conservation"]["mass"]["final"]
+    assert len(e) == 1 and abs(float(e[0]["mass_error"]) - (ms / mr - 1.0)) < 1e-12, (e, ms, mr)
+    assert 0.0 < float(e[0]["l1_density_kg_m3"]) < 1.0, e
+    pvtest.not_blank(os.path.join(out, "reference.png"))
+    refused = pvtest.run_failing([PY, os.path.join(pv, "reference_compare.py"), flat, "--reference", trap])
+    assert "not written by blastsph reference" in refused, refused
 
     # An axisymmetric run's state.py shows the body of revolution on request; a planar run's
     # refuses the request.
