@@ -15,3 +15,4 @@ study leblanc 0.02,0.01,0.005
 study mach9_reflection 4e-3,2e-3,1e-3
 study noh_2d 0.02,0.01,0.005
 study sedov_2d 0.02,0.01,0.005
+study woodward_colella 1e-3,5e-4,2.5e-4

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Plot 1D profiles (density, velocity, pressure, internal energy against x) of a blastsph
-run's snapshot, with the exact solution the run wrote (DIR/reference.csv) when it has one.
+run's snapshot, with the exact solution the run wrote (DIR/reference.csv) when it has one
+(or, for a `finite_volume` reference, the scene on the finite-volume grid).
 
 Reads the .vtp files with the VTK that ships in ParaView (python3-paraview) and plots with
 matplotlib, which draws publication line plots more directly than ParaView's chart views.
@@ -34,6 +35,16 @@ FIELDS = [("density", "density [kg/m$^3$]"), ("velocity", "velocity $v_x$ [m/s]"
 def series(run_dir):
     root = ET.parse(os.path.join(run_dir, "particles.pvd")).getroot()
     return [(float(d.get("timestep")), os.path.join(run_dir, d.get("file"))) for d in root.iter("DataSet")]
+
+
+def reference_label(run_dir):
+    """What the run's reference.csv holds: the exact solution, or the scene on the finite-volume grid."""
+    path = os.path.join(run_dir, "scene.resolved.toml")
+    if os.path.exists(path):
+        with open(path, "rb") as f:
+            if tomllib.load(f).get("reference", {}).get("type") == "finite_volume":
+                return "finite-volume reference"
+    return "exact"
 
 
 def radial_center(run_dir):
@@ -111,7 +122,7 @@ def main(argv=None):
         if ref is not None and not ref_drawn and args.time is None:
             for ax, (key, _) in zip(axes.flat, FIELDS):
                 lo, hi = ax.get_ylim()
-                ax.plot(ref["x"], ref[key], "k-", lw=1.0, label="exact")
+                ax.plot(ref["x"], ref[key], "k-", lw=1.0, label=reference_label(run))
                 # An exact profile that diverges (Sedov's u at the origin) must not squash
                 # the particles' range.
                 if key in d and np.nanmax(ref[key]) > 3.0 * max(np.nanmax(d[key]), 1e-300):

@@ -40,14 +40,14 @@ struct Case {
 const std::map<std::string, double> leapfrog_energy_drift = {
     {"toro_1", 4.3e-05}, {"toro_2", 2.9e-04},   {"toro_3", 7.7e-06},           {"toro_4", 7.0e-06},
     {"toro_5", 1.7e-04}, {"leblanc", 8.9e-05}, {"mach9_reflection", 1.1e-04}, {"noh_2d", 2.2e-03},
-    {"water_air_tube", 1.5e-04}, {"sedov_2d", 3.4e-03}};
+    {"water_air_tube", 1.5e-04}, {"sedov_2d", 3.4e-03}, {"woodward_colella", 8.0e-05}};
 
 // Twice the measured drift with individual time steps at the same resolution:
 // docs/validation.md, "Individual time steps".
 const std::map<std::string, double> individual_steps_energy_drift = {
     {"toro_1", 1.9e-04}, {"toro_2", 5.6e-05},  {"toro_3", 5.0e-06},           {"toro_4", 2.6e-05},
     {"toro_5", 1.7e-04}, {"leblanc", 1.3e-03}, {"mach9_reflection", 2.9e-04}, {"noh_2d", 1.9e-03},
-    {"sedov_2d", 1.1e-03}};
+    {"sedov_2d", 1.1e-03}, {"woodward_colella", 2.6e-04}};
 // Where individual steps measured above a bound of the global steps, their own (measured +
 // 10 %, same section): LeBlanc's contact spike, and the Mach 9.4 reflection's pressure.
 const std::map<std::string, std::map<std::string, double>> individual_steps_bounds = {
@@ -112,7 +112,11 @@ const std::vector<Case> cases = {
         // water_air_tube: the floor on the smallest pressure is the measured minimum + 10 %; the
         // water goes into tension at start-up, which a stiffened gas admits (p > -p_inf).
         Case{"water_air_tube", 0.0025, {{"density", 3.57}, {"velocity", 55.5}, {"pressure", 8.0e+06}, {"internal_energy", 1.41e+05}}, {}, 2.6e-05, -4.8e+08},
-        Case{"sedov_2d", 0.02, {{"density", 0.201}, {"velocity", 0.0955}, {"pressure", 0.0889}}, {{"peak_density_relative_error", 0.406}, {"shock_radius_error", 0.0271}}, 0.0077}};
+        Case{"sedov_2d", 0.02, {{"density", 0.201}, {"velocity", 0.0955}, {"pressure", 0.0889}}, {{"peak_density_relative_error", 0.406}, {"shock_radius_error", 0.0271}}, 0.0077},
+        // woodward_colella: against the scene on a 16000-cell finite-volume grid; the peak is
+        // the density spike at the contact between the two blasts' gases, +12 % at every
+        // resolution (docs/validation.md, "The stability suite").
+        Case{"woodward_colella", 0.001, {{"density", 0.0243}, {"velocity", 0.0582}, {"pressure", 1.35}, {"internal_energy", 8.33}}, {{"peak_density_error_relative", 0.132}}, 8.0e-05}};
 
 // Individual time steps do not run the multimass correction (water_air_tube).
 std::vector<Case> single_mass_cases() {

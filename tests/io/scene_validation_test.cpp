@@ -213,6 +213,14 @@ TEST(SceneValidation, OpenFacesAndTheirTables) {
   EXPECT_NE(bad_face.find("\"riemann\""), std::string::npos) << bad_face;
   EXPECT_EQ(parse_scene_text(good + "[inflow]\nmaterial = \"air\"\n", "good.toml", inflow_face).inflow->face,
             InflowBoundarySpec::Face::Riemann);
+  // A finite-volume reference needs a scene the 1D grid can solve.
+  const auto fv_ok = parse_scene_text(good + "[reference]\ntype = \"finite_volume\"\ncells = 400\n", "good.toml");
+  EXPECT_EQ(fv_ok.reference.kind, ReferenceSpec::Kind::FiniteVolume);
+  EXPECT_EQ(fv_ok.reference.cells, 400u);
+  const auto fv_2d = issues_of(good + "[reference]\ntype = \"finite_volume\"\n",
+                               {"scene.dimension=2", "domain.min=[0.0,0.0]", "domain.max=[1.0,0.1]"});
+  EXPECT_NE(fv_2d.find("reference.type: the finite-volume reference cannot solve this scene: it is 2D"), std::string::npos)
+      << fv_2d;
   const auto wall = issues_of(good + "[wall_load]\nface = \"x_max\"\n");
   EXPECT_NE(wall.find("wall_load.p0: missing"), std::string::npos) << wall;
   const Scene ok = parse_scene_text(good + "[wall_load]\np0 = 0.5\nheight = 0.12\n", "good.toml");
