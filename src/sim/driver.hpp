@@ -18,6 +18,7 @@
 #include "sim/step.hpp"
 #include "sim/stop_request.hpp"
 #include "sph/predictor_corrector.hpp"
+#include "sph/state_between_steps.hpp"
 #include "sph/timestep.hpp"
 
 namespace bsph {
@@ -130,13 +131,25 @@ class Driver {
                                    "binds at this particle",
                                    ch.dt, cfg_.dt_collapse, dt_first_, dt_limit_names[static_cast<int>(ch.limit)]),
                        {}});
-      const double dt =
-          std::min({longest_step(integrator_, P_, f_, ch.dt), next_out - info_.time, end - info_.time});
+      // A global step is shortened only by the end time; an output time inside it gets the
+      // state between the step's ends (sph/state_between_steps.hpp), so the output interval
+      // leaves the run as it is (docs/decisions.md, "Snapshots between steps"). A macro step
+      // of individual steps still lands on output times: it is the slowest bin's, which can
+      // span much of a run, and the particles that took many small steps inside it are not on
+      // a line between its ends.
+      const bool lands_on_outputs = std::holds_alternative<IndividualSteps<D>>(integrator_);
+      const double dt = std::min({longest_step(integrator_, P_, f_, ch.dt), end - info_.time,
+                                  lands_on_outputs ? next_out - info_.time : end - info_.time});
+      const double t_before = info_.time;
+      double t_after = info_.time + dt;  // snapped to the time the step was cut to land on
+      if (end - info_.time <= dt) t_after = end;
+      else if (lands_on_outputs && next_out - info_.time <= dt) t_after = next_out;
+      if (next_out < t_after - eps) before_ = P_;  // an output time inside the step
       const std::uint64_t updates = step_once(eval_, integrator_, P_, f_, info_.time, dt, [&](EvalReport&& report) {
         last_ = std::move(report);
         check(last_.fault);
       });
-      info_.time = (next_out - info_.time <= dt) ? next_out : info_.time + dt;
+      info_.time = t_after;
       ++info_.step;
       info_.dt = dt;
       info_.dt_limit = ch.dt;
@@ -144,8 +157,16 @@ class Driver {
       info_.particle_updates += updates;
       check(scan_for_faults(P_));
       for (auto* o : observers_) o->on_step(P_, info_);
-      const bool snapshot = info_.time >= next_out - eps;
-      if (snapshot) {
+      bool snapshot = false;
+      while (next_out < info_.time - eps) {  // output times inside the step
+        StepInfo at = info_;
+        at.time = next_out;
+        state_between_steps(before_, t_before, P_, info_.time, next_out, between_);
+        for (auto* o : observers_) o->on_snapshot(between_, at);
+        next_out = output_time(++outputs_);
+      }
+      if (info_.time >= next_out - eps) {  // one at the step's end
+        snapshot = true;
         for (auto* o : observers_) o->on_snapshot(P_, info_);
         next_out = output_time(++outputs_);
       }
@@ -192,6 +213,8 @@ class Driver {
   StepInfo info_;
   double dt_first_ = 0.0;
   long outputs_ = 1;      // snapshots so far: the next is at output_time(outputs_)
+  Particles<D> before_;   // the state before a step that spans an output time
+  Particles<D> between_;  // the state at that time
   long checkpoints_ = 1;  // the next checkpoint by simulated time is at checkpoints_ * interval
   std::function<void(const StepInfo&)> checkpoint_;
   std::vector<RunObserver<D>*> observers_;

@@ -146,6 +146,30 @@ TEST(Determinism, EveryVectorIsaGivesIdenticalSnapshots) {
   if (compared == 0) GTEST_SKIP() << "this CPU has neither AVX2 nor AVX-512: only the baseline copy runs";
 }
 
+// Output times do not shorten the steps: the planar base case runs the same steps with no
+// snapshots between its ends, with one every 2.5e-4 s and with one every 1e-4 s, and its
+// wall load, gauges and summary are the same bits (before, steps were cut to land on output
+// times, and the trap's f_max moved by 1.6 % with the interval). A snapshot inside a step
+// is the state between the step's ends (tests/sph/state_between_steps_test.cpp; its accuracy
+// against runs that end at the output time: docs/decisions.md, "Snapshots between steps").
+TEST(Determinism, OutputIntervalLeavesTheRunAsItIs) {
+  test::TempDir dir("det");
+  auto run = [&](const std::string& name, const std::vector<std::string>& o) {
+    run_scene(parse_scene_file(test::source_path("cases/planar/unprotected_1d.toml"), o), {dir / name, 0, false, false});
+    return dir / name;
+  };
+  const auto none = run("none", {"resolution.spacing=8e-3", "output.interval=0"});
+  for (const char* interval : {"2.5e-4", "1e-4"}) {
+    const auto with = run(std::string("every_") + interval, {"resolution.spacing=8e-3", std::string("output.interval=") + interval});
+    for (const char* f : {"wall_load.csv", "gauges.csv"}) EXPECT_EQ(slurp(none / f), slurp(with / f)) << f << ", " << interval;
+    auto steps = [](const std::filesystem::path& d) {
+      const auto j = nlohmann::json::parse(slurp(d / "summary.json"));
+      return std::pair{j["steps"].get<long>(), j["conservation"]["energy"]["final"].get<double>()};
+    };
+    EXPECT_EQ(steps(none), steps(with)) << interval;
+  }
+}
+
 TEST(VectorIsa, NamesRoundTripAndUnknownNamesAreRefused) {
   for (const VectorIsa isa : {VectorIsa::baseline, VectorIsa::avx2, VectorIsa::avx512})
     EXPECT_EQ(vector_isa_named(vector_isa_name(isa)), isa);

@@ -165,9 +165,9 @@ TEST_P(PlanarBaseCase, ArrivalPeakAndImpulseAtTheWall) {
   RecordProperty("t_a_s", std::to_string(ta));
   RecordProperty("f_max", std::to_string(fmax));
   RecordProperty("impulse_2ms", std::to_string(impulse));
-  EXPECT_NEAR(ta, 0.3146e-3, 0.005 * 0.3146e-3);
-  EXPECT_NEAR(fmax, 6.016e6, std::max(0.005 * 6.016e6, (6.228e6 - 6.016e6) / 3.0));
-  EXPECT_NEAR(impulse, 1521.3, std::max(0.005 * 1521.3, (1521.3 - 1492.5) / 3.0));
+  EXPECT_NEAR(ta, 0.3147e-3, 0.005 * 0.3147e-3);
+  EXPECT_NEAR(fmax, 6.005e6, std::max(0.005 * 6.005e6, (6.220e6 - 6.005e6) / 3.0));
+  EXPECT_NEAR(impulse, 1526.0, std::max(0.005 * 1526.0, (1526.0 - 1493.3) / 3.0));
   EXPECT_GT(s["open_boundaries"]["entered"].get<long>(), 0);
 }
 
@@ -264,7 +264,7 @@ velocity = -100.0
 
 // The planar base case at 4e-3 against the finite-volume reference (`blastsph reference`,
 // 4000 cells): the mass and total energy in [0, 1] m at 2 ms. With the Riemann face the
-// measured errors are +3.77 % and +6.25 % (against 16000 cells; 4000 cells move the
+// measured errors are +3.77 % and +6.21 % (against 16000 cells; 4000 cells move the
 // reference by 1e-4), converging at first order with dx (docs/validation.md, "The late
 // planar flow against the finite-volume reference"); bounds about 1.3x those. The paper's
 // prescribed buffer holds the outflow back: +12.6 % and +18.1 % measured, and the test shows
