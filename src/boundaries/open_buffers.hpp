@@ -201,10 +201,13 @@ class OpenBuffers final : public Boundary<D> {
 
   // The buffer's state at time t: the prescribed state, or the face's between it and the
   // fluid's state inside as last measured (at the last full step).
-  InflowState face_at(double t) const {
+  // `fell_back`, if given, is set when the face problem had no state.
+  InflowState face_at(double t, bool* fell_back = nullptr) const {
     const InflowState outside = inflow_state(cfg_.inflow_spec, t);
     if (!cfg_.face_state || !has_inside_) return outside;
-    return cfg_.face_state(outside, inside_).value_or(outside);
+    const auto face = cfg_.face_state(outside, inside_);
+    if (fell_back) *fell_back = !face;
+    return face.value_or(outside);
   }
 
   // The mean state of the inflow's material within one support (2h) of the face.
@@ -221,7 +224,6 @@ class OpenBuffers final : public Boundary<D> {
     if (!has_inside_) return;
     const double k = 1.0 / static_cast<double>(count);
     inside_ = {rho * k, p * k, v * k};
-    if (cfg_.face_state && !cfg_.face_state(inflow_state(cfg_.inflow_spec, t_), inside_)) ++counts_.face_fallbacks;
   }
 
   // Integral of the face velocity over [a, b] (Simpson; steps are short against the
@@ -246,7 +248,9 @@ class OpenBuffers final : public Boundary<D> {
   void exchange_inflow(Particles<D>& P, double t) {
     const double x0 = cfg_.lo[0];
     // Columns past the face become fluid (columns_ is ordered downstream first).
-    const InflowState s = face_at(t);
+    bool fell_back = false;
+    const InflowState s = face_at(t, &fell_back);
+    counts_.face_fallbacks += fell_back;
     const double u = cfg_.eos->internal_energy(s.rho, s.p), n = s.rho / mass_;
     std::size_t k = 0;
     for (; k < columns_.size() && columns_[k].x >= x0; ++k) {

@@ -72,7 +72,10 @@ json run_reference(const Scene& scene, const ReferenceRunOptions& opt, std::vect
     const double target = interval > 0.0 ? std::min(end, static_cast<double>(next_output) * interval) : end;
     grid.step(target);
     sample();
-    if (wl.enabled) load.add(grid.time(), wall_force(), wall_force());
+    if (wl.enabled) {
+      const double f = wall_force();  // the step's time-centred flux stands for its end and its middle
+      load.add(grid.time(), f, f);
+    }
     if (grid.time() >= target) {
       add_profile(grid, profiles);
       ++next_output;
