@@ -22,6 +22,7 @@ add_library(blastsph_core STATIC
   sim/finite_volume_scene.cpp
   sim/glass_tile.cpp
   sim/initial_conditions.cpp
+  sim/jump_smoothing.cpp
   sim/pair_forces_cubic_spline_1d.cpp
   sim/pair_forces_cubic_spline_2d.cpp
   sim/pair_forces_wendland_c6_1d.cpp

@@ -22,6 +22,7 @@ blastsph_test(diagnostics_tests diagnostics/riemann_exact_test.cpp diagnostics/s
               diagnostics/two_shock_theory_test.cpp diagnostics/stillness_test.cpp
               diagnostics/kingery_bulmash_test.cpp diagnostics/blast_comparison_test.cpp)
 blastsph_test(finite_volume_tests finite_volume/muscl_hancock_test.cpp)
+blastsph_test(sim_tests sim/jump_smoothing_test.cpp)
 blastsph_test(io_tests io/scene_validation_test.cpp io/scene_writer_test.cpp io/scene_fuzz_test.cpp io/cli_test.cpp
               io/output_doc_test.cpp)
 blastsph_test(integration_tests integration/sod_test.cpp integration/determinism_test.cpp integration/guard_test.cpp

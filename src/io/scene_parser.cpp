@@ -164,6 +164,7 @@ struct Parser {
   std::vector<toml::source_region> region_sources, deposit_sources;
   std::optional<toml::source_region> individual_steps_source;  // time.individual_steps = true
   std::optional<toml::source_region> glass_source;             // resolution.start = "glass"
+  std::optional<toml::source_region> jump_width_source;        // resolution.jump_width > 0
   std::optional<toml::source_region> axisymmetric_source;      // scene.axisymmetric = true
 
   // The pieces beyond the box's mirror and periodic faces that a scene has (open faces, the
@@ -236,6 +237,13 @@ struct Parser {
         }
     if (s.obstacles.enabled)
       issues.add(*glass_source, "resolution.start", "a glass start does not run with [obstacles]; use \"lattice\"");
+  }
+
+  // The blend averages over distance alone: across a thin obstacle it would mix the states of
+  // the two sides.
+  void jump_width_checks() {
+    if (jump_width_source && s.obstacles.enabled)
+      issues.add(*jump_width_source, "resolution.jump_width", "expected 0: blended jumps do not run with [obstacles] yet");
   }
 
   // Individual time steps evolve only the particles whose step ends; the pieces that need
@@ -347,6 +355,8 @@ struct Parser {
       glass_source = t->source_of("start");
     }
     s.max_particles = t->number_or("max_particles", s.max_particles, Bound::at_least(1.0));
+    s.jump_width = t->number_or("jump_width", s.jump_width, {0.0, 10.0, false, false});
+    if (s.jump_width > 0.0) jump_width_source = t->source_of("jump_width");
     if (s.spacing > 0.0 && s.domain.min.size() == static_cast<std::size_t>(D)) {
       double sites = 1.0;
       for (int d = 0; d < D; ++d) {
@@ -408,13 +418,18 @@ struct Parser {
       const auto kind = t->string("switch", {"none", "gradient_rate"}).value_or("none");
       auto& c = s.conductivity;
       c.gradient_rate = kind == "gradient_rate";
-      const char* switch_keys[] = {"kappa_max", "kappa_min", "eps_kappa", "decay", "kappa_start"};
+      const char* switch_keys[] = {"kappa_max", "kappa_min", "eps_kappa", "decay", "kappa_start", "viscous_limiter"};
       if (c.gradient_rate) {
         c.params.kappa_max = t->number_or("kappa_max", c.params.kappa_max, Bound::positive());
         c.params.kappa_min = t->number_or("kappa_min", c.params.kappa_min, {0.0, c.params.kappa_max, false, false});
         c.params.eps = t->number_or("eps_kappa", c.params.eps, Bound::positive());
         c.params.decay = t->number_or("decay", c.params.decay, Bound::positive());
         c.kappa_start = t->number_or("kappa_start", c.params.kappa_min, {c.params.kappa_min, c.params.kappa_max, false, false});
+        c.params.viscous_limiter = t->boolean("viscous_limiter").value_or(c.params.viscous_limiter);
+        if (c.params.viscous_limiter && !s.viscosity.cullen_dehnen)
+          issues.add(t->source_of("viscous_limiter"), t->key_path("viscous_limiter"),
+                     "expected false: the limiter caps kappa by the viscosity switch's alpha, so it needs "
+                     "viscosity.switch = \"cullen_dehnen\"");
         if (t->has("kappa")) {
           t->number("kappa");
           s.warnings.push_back("conductivity.kappa is the constant coefficient of switch = \"none\"; ignored with the "
@@ -1091,7 +1106,7 @@ Scene parse_table(toml::table& doc, const std::string& source, const std::vector
   s.source = source;
   if (issues.empty()) {
     TableReader root(doc, "", issues);
-    Parser p{issues, s, 0, {}, {}, {}, {}, {}};
+    Parser p{issues, s, 0, {}, {}, {}, {}, {}, {}};
     p.scene_table(root);
     if (p.D == 0) {
       root.finish();
@@ -1116,6 +1131,7 @@ Scene parse_table(toml::table& doc, const std::string& source, const std::vector
     root.finish();
     p.individual_steps_checks();
     p.glass_checks();
+    p.jump_width_checks();
     p.axisymmetric_checks();
     p.integrator_advice();
     p.lattice_checks();

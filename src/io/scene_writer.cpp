@@ -54,6 +54,7 @@ std::string resolved_scene_toml(const Scene& s) {
   toml::table resolution{{"spacing", s.spacing}};
   if (s.start == ParticleStart::Glass) resolution.insert("start", "glass");
   if (s.max_particles != Scene::default_max_particles) resolution.insert("max_particles", s.max_particles);
+  if (s.jump_width > 0.0) resolution.insert("jump_width", s.jump_width);
   root.insert("resolution", std::move(resolution));
   root.insert("kernel", toml::table{{"type", s.kernel.type == KernelType::CubicSpline ? "cubic_spline" : "wendland_c6"},
                                     {"eta", s.kernel.eta},
@@ -71,7 +72,8 @@ std::string resolved_scene_toml(const Scene& s) {
   if (c.gradient_rate)
     root.insert("conductivity", toml::table{{"switch", "gradient_rate"}, {"kappa_max", c.params.kappa_max},
                                             {"kappa_min", c.params.kappa_min}, {"eps_kappa", c.params.eps},
-                                            {"decay", c.params.decay}, {"kappa_start", c.kappa_start}});
+                                            {"decay", c.params.decay}, {"kappa_start", c.kappa_start},
+                                            {"viscous_limiter", c.params.viscous_limiter}});
   else
     root.insert("conductivity", toml::table{{"switch", "none"}, {"kappa", c.kappa}});
   root.insert("multimass", toml::table{{"enabled", s.multimass.enabled},

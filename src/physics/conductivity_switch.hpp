@@ -16,7 +16,17 @@ struct ConductivitySwitchParams {
   double kappa_min = 0.0;
   double eps = 1.0;        // eps_kappa
   double decay = 0.05;
+  bool viscous_limiter = false;
 };
+
+// The limiter of SPHENIX's artificial conduction (Borrow et al. 2022, MNRAS 511, 2367): no
+// more conductivity than kappa_max (1 - alpha_ngb / alpha_max), alpha_ngb the largest
+// viscosity coefficient within the support, so that a shock, where the viscosity switch is
+// on, is not also smeared by the conductivity (docs/decisions.md, "The conductivity's viscous
+// limiter").
+inline double viscous_kappa_limit(double alpha_ngb, double alpha_max, const ConductivitySwitchParams& prm) {
+  return prm.kappa_max * std::max(0.0, 1.0 - alpha_ngb / alpha_max);
+}
 
 inline double gradient_rate_kappa(double kappa, double h, double gradu_old, double gradu_new, double R, double u,
                                   double vsig, double dt, const ConductivitySwitchParams& prm) {

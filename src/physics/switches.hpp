@@ -16,7 +16,8 @@
 //  - |grad u| by the same estimate (conductivity switch only);
 //  - v_sig = max over r_ij <= h_i of (cbar_ij - min(0, v_ij . xhat_ij)), Eq. (11);
 //  - R_i = (1/n_i) sum_j sign(div v_j) W_ij(h_i), Cullen & Dehnen's R in number-density form,
-//    with the signs of div v from the previous full step (docs/decisions.md).
+//    with the signs of div v from the previous full step (docs/decisions.md);
+//  - with both switches, the largest alpha_j, for the conductivity's viscous limiter.
 #include <Eigen/Dense>
 #include <cmath>
 #include <memory>
@@ -31,9 +32,9 @@
 namespace bsph {
 
 struct SwitchOutputs {
-  std::vector<double> divv, shear2, gradu, vsig, R;
+  std::vector<double> divv, shear2, gradu, vsig, R, alpha_ngb;
   void resize(std::size_t n) {
-    for (auto* f : {&divv, &shear2, &gradu, &vsig, &R}) f->assign(n, 0.0);
+    for (auto* f : {&divv, &shear2, &gradu, &vsig, &R, &alpha_ngb}) f->assign(n, 0.0);
   }
 };
 
@@ -51,7 +52,7 @@ struct Switches {
   struct Local {
     Mat Dv = Mat::Zero(), T = Mat::Zero();
     Vec<D> Du = Vec<D>::Zero();
-    double vsig = 0.0, R = 0.0;
+    double vsig = 0.0, R = 0.0, alpha_ngb = 0.0;
   };
 
   // The time of the last gathering carries over a checkpoint (the next rates are over it).
@@ -78,6 +79,8 @@ struct Switches {
       for (int b = a; b < D; ++b) l.T(a, b) -= pr.dx[a] * wdx[b];
     }
     if constexpr (Conductivity) l.Du += (f.u[pr.j] - s.u) * wdx;
+    if constexpr (Viscosity && Conductivity)
+      if (cond.viscous_limiter) l.alpha_ngb = std::max(l.alpha_ngb, f.alpha[pr.j]);
     // Without branches: whether q <= 1 and the sign of div v_j follow the flow, not a pattern
     // the branch predictor learns. The candidate is >= 0, so 0 leaves the maximum as it is.
     const double cand = 0.5 * (s.c + f.c[pr.j]) - std::min(0.0, pr.vdx * pr.inv_r);
@@ -104,6 +107,7 @@ struct Switches {
     out->shear2[i] = (S.array() * S.array()).sum();
     out->vsig[i] = std::max(l.vsig, s.c);  // j = i contributes c_i
     out->R[i] = l.R;  // self term and 1/n added in complete()
+    out->alpha_ngb[i] = l.alpha_ngb;
     if constexpr (Conductivity) {
       Vec<D> gu;
       if (std::abs(det) > 1e-8 * scale)
@@ -132,6 +136,11 @@ struct Switches {
         if constexpr (Conductivity)
           P.kappa[i] = gradient_rate_kappa(P.kappa[i], P.h[i], P.gradu[i], out->gradu[i], R, P.u[i], out->vsig[i],
                                            dt, cond);
+        if constexpr (Viscosity && Conductivity)
+          if (cond.viscous_limiter) {
+            const double alpha_ngb = std::max(out->alpha_ngb[i], P.alpha[i]);  // the particle's own, new alpha too
+            P.kappa[i] = std::min(P.kappa[i], viscous_kappa_limit(alpha_ngb, visc.alpha_max, cond));
+          }
       }
       P.divv[i] = out->divv[i];
       if constexpr (Conductivity) P.gradu[i] = out->gradu[i];

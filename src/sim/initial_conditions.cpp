@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "sim/glass_tile.hpp"
+#include "sim/jump_smoothing.hpp"
 #include "sim/splitmix64.hpp"
 #include "sph/kernel_wendland_c6.hpp"
 
@@ -162,27 +163,57 @@ Particles<D> build_particles(const Scene& scene, const MaterialTable& materials,
   }
   std::vector<SplitMix64> rng;
   for (const RegionSpec& reg : scene.regions) rng.push_back({reg.seed});
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    const Seed& s = kept[i];
-    const RegionSpec& reg = scene.regions[s.region];
+  auto material_of = [&](const RegionSpec& reg) {
     std::size_t mat = 0;
     while (materials[mat].name != reg.material) ++mat;
+    return mat;
+  };
+  // The region's velocity at the seed, before any noise.
+  auto region_velocity = [&](const Seed& s) {
+    const RegionSpec& reg = scene.regions[s.region];
+    std::array<double, D> v;
     double r = 0.0;
     for (int d = 0; d < D; ++d) {
-      P.x[d][i] = s.x[d];
-      P.v[d][i] = reg.velocity[d] + (reg.velocity_noise > 0.0 ? reg.velocity_noise * rng[s.region].symmetric() : 0.0);
+      v[d] = reg.velocity[d];
       if (reg.radial_speed) r += (s.x[d] - reg.radial_center[d]) * (s.x[d] - reg.radial_center[d]);
     }
     if (reg.radial_speed && r > 0.0)
-      for (int d = 0; d < D; ++d) P.v[d][i] += *reg.radial_speed * (s.x[d] - reg.radial_center[d]) / std::sqrt(r);
+      for (int d = 0; d < D; ++d) v[d] += *reg.radial_speed * (s.x[d] - reg.radial_center[d]) / std::sqrt(r);
+    return v;
+  };
+  // Blended jumps (sim/jump_smoothing.hpp): the regions' states averaged before they become
+  // masses and energies; charges stay out of it.
+  JumpState<D> blend;
+  if (scene.jump_width > 0.0) {
+    for (const Seed& s : kept) {
+      const RegionSpec& reg = scene.regions[s.region];
+      blend.x.push_back(s.x);
+      blend.volume.push_back(s.volume);
+      blend.group.push_back(reg.detonation ? -1 : static_cast<std::int32_t>(material_of(reg)));
+      blend.rho.push_back(reg.density);
+      blend.p.push_back(reg.pressure);
+    }
+    smooth_jumps(blend, scene.domain, scene.jump_width);
+  }
+  const bool blended = scene.jump_width > 0.0;
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    const Seed& s = kept[i];
+    const RegionSpec& reg = scene.regions[s.region];
+    const std::size_t mat = material_of(reg);
+    const std::array<double, D> v = region_velocity(s);
+    const double rho = blended ? blend.rho[i] : reg.density, p = blended ? blend.p[i] : reg.pressure;
+    for (int d = 0; d < D; ++d) {
+      P.x[d][i] = s.x[d];
+      P.v[d][i] = v[d] + (reg.velocity_noise > 0.0 ? reg.velocity_noise * rng[s.region].symmetric() : 0.0);
+    }
     // Axisymmetric: a ring of the cell's meridional area at radius x (physics/axisymmetry.hpp).
-    P.m[i] = reg.density * s.volume * (scene.info.axisymmetric ? 2.0 * std::numbers::pi * s.x[0] : 1.0);
-    P.u[i] = materials[mat].eos->internal_energy(reg.density, reg.pressure);
+    P.m[i] = rho * s.volume * (scene.info.axisymmetric ? 2.0 * std::numbers::pi * s.x[0] : 1.0);
+    P.u[i] = materials[mat].eos->internal_energy(rho, p);
     P.h[i] = scene.kernel.eta * std::pow(s.volume, 1.0 / D);
     P.material[i] = static_cast<std::int32_t>(mat);
     P.id[i] = static_cast<std::int64_t>(i);
     P.n[i] = 1.0 / s.volume;
-    P.rho[i] = reg.density;
+    P.rho[i] = rho;
     P.omega[i] = 1.0;
     P.dndt[i] = 0.0;
     if (const auto& det = reg.detonation) {

@@ -113,6 +113,31 @@ Exact riemann_state(const riemann::ExactSolver& exact, const ReferenceSpec& ref,
   return Exact{q.rho, q.u, q.p, g.internal_energy(q.rho, q.p)};
 }
 
+// How far the particles next to the contact stray outside the two star densities, relative to
+// the jump between them: the one particle either side of a lattice start's contact that sits
+// at the wrong density. Over half the distance from the contact to the nearer of the waves'
+// inner edges, so that the waves' own smoothing is not counted.
+template <int D>
+void contact_excursion(ReferenceResult& r, const riemann::ExactSolver& exact, const ReferenceSpec& ref,
+                       const Particles<D>& P, double t) {
+  const auto& st = exact.star();
+  const double inner_left = st.left == riemann::Wave::Shock
+                                ? exact.left_wave_speed()
+                                : st.u - riemann::sound_speed(gas_of(ref.gas_left), st.rho_left, st.p);
+  const double inner_right = st.right == riemann::Wave::Shock
+                                 ? exact.right_wave_speed()
+                                 : st.u + riemann::sound_speed(gas_of(ref.gas_right), st.rho_right, st.p);
+  const double xc = ref.x0 + st.u * t, reach = 0.5 * t * std::min(st.u - inner_left, inner_right - st.u);
+  const double lo = std::min(st.rho_left, st.rho_right), hi = std::max(st.rho_left, st.rho_right);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < P.n_real; ++i) {
+    const double x = P.x[0][i];
+    if (std::abs(x - xc) > reach || x < ref.window[0] || x > ref.window[1]) continue;
+    worst = std::max({worst, P.rho[i] - hi, lo - P.rho[i]});
+  }
+  r.metrics["contact_density_excursion"] = worst / (hi - lo);
+}
+
 template <int D>
 ReferenceResult riemann_problem(const ReferenceSpec& ref, const Particles<D>& P, double t, double spacing) {
   ReferenceResult r;
@@ -134,6 +159,7 @@ ReferenceResult riemann_problem(const ReferenceSpec& ref, const Particles<D>& P,
     record_front(r, "left_shock_x", front_position(rho_samples, 0.5 * (st.rho_left + ref.left.density), spacing, -1),
                  xs, spacing);
   }
+  if (!st.vacuum && st.rho_left != st.rho_right) contact_excursion(r, exact, ref, P, t);
   r.profile_csv = profile_csv(at, ref.window[0], ref.window[1], "x_m");
   return r;
 }
@@ -356,6 +382,14 @@ ReferenceResult sedov_blast(const ReferenceSpec& ref, const Particles<D>& P, dou
   r.metrics["peak_density"] = peak;
   r.metrics["peak_density_exact"] = peak_exact;
   r.metrics["peak_density_relative_error"] = (peak - peak_exact) / peak_exact;
+  // A particle's density is no measure of the shell where the flow leaves a few particles far
+  // above their neighbours (along a lattice diagonal when the dissipation is low): the shells'
+  // profile is, as the rings' already is.
+  if (!rings) {
+    const double shell = binned_peak(P, rad, spacing);
+    r.metrics["shell_peak_density"] = shell;
+    r.metrics["shell_peak_density_relative_error"] = (shell - peak_exact) / peak_exact;
+  }
   // SPH smooths the jump: the front is the outer half-height crossing of the smoothed peak.
   record_front(r, "shock_radius", front_position(samples_of(P, P.rho, rad), 0.5 * (ref.rho0 + peak), spacing, +1), rs,
                spacing);

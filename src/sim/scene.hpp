@@ -276,6 +276,9 @@ struct Scene {
   DomainSpec domain;
   double spacing = 0.0;  // m
   ParticleStart start = ParticleStart::Lattice;
+  // resolution.jump_width: the regions' jumps blended over this many spacings (0: sharp);
+  // sim/jump_smoothing.hpp.
+  double jump_width = 0.0;
   // The most lattice sites the domain may hold at this spacing (resolution.max_particles),
   // checked before anything is allocated.
   static constexpr double default_max_particles = 2e7;

@@ -22,16 +22,20 @@ struct L1 {
 // integrator's order (docs/validation.md, "Individual time steps").
 class Sod : public testing::TestWithParam<std::string> {};
 
-L1 run_sod(const std::string& scene_file, double spacing, nlohmann::json* summary_out = nullptr) {
+L1 run_sod_with(const std::string& scene_file, const std::vector<std::string>& overrides,
+                nlohmann::json* summary_out = nullptr) {
   test::TempDir dir("sod");
-  const Scene scene = parse_scene_file(
-      test::source_path(scene_file), test::with_integrator({"resolution.spacing=" + std::to_string(spacing)}, Sod::GetParam()));
+  const Scene scene = parse_scene_file(test::source_path(scene_file), test::with_integrator(overrides, Sod::GetParam()));
   RunOptions opt{dir / "run", 0, false, false};
   const auto s = run_scene(scene, opt);
   if (summary_out) *summary_out = s;
   EXPECT_EQ(s["status"], "completed");
   const auto& e = s["errors"]["L1"];
   return {e["density"], e["velocity"], e["pressure"], e["internal_energy"]};
+}
+
+L1 run_sod(const std::string& scene_file, double spacing, nlohmann::json* summary_out = nullptr) {
+  return run_sod_with(scene_file, {"resolution.spacing=" + std::to_string(spacing)}, summary_out);
 }
 
 void expect_below(const L1& e, const L1& bound, const std::string& what) {
@@ -78,6 +82,23 @@ TEST_P(Sod, TwoDimensionalTubeAgainstExactSolution) {
   expect_below(fine, {9.40e-3, 1.81e-2, 1.27e-2, 4.28e-2}, "dx = 0.005");
   expect_converging(coarse, fine);
   EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), GetParam() == "individual_steps" ? 1.2e-4 : 1e-4);
+}
+
+// The lattice start leaves one particle either side of the contact at the wrong density;
+// blending the initial jump over one spacing (resolution.jump_width = 1) takes most of that
+// away and lowers L1(rho). contact_density_excursion is how far the particles near the
+// contact stray outside the two star densities, relative to the jump. Bounds: the blended
+// start's values + 10 % (the same with each integrator), and the sharp start's excursion, the
+// case where the measure fires; docs/validation.md, "Changes against the classic failures".
+TEST_P(Sod, BlendedJumpTakesTheContactsStrayParticlesAway) {
+  nlohmann::json sharp, blended;
+  run_sod_with("cases/sod_1d.toml", {"resolution.jump_width=0"}, &sharp);
+  run_sod_with("cases/sod_1d.toml", {"resolution.jump_width=1"}, &blended);
+  EXPECT_GT(sharp["errors"]["metrics"]["contact_density_excursion"].get<double>(), 0.5);
+  EXPECT_LT(blended["errors"]["metrics"]["contact_density_excursion"].get<double>(), 0.313);
+  EXPECT_LT(blended["errors"]["L1"]["density"].get<double>(), 5.55e-3);
+  EXPECT_LT(blended["errors"]["L1"]["velocity"].get<double>(), 8.84e-3);
+  EXPECT_LT(blended["errors"]["L1"]["density"].get<double>(), 0.9 * sharp["errors"]["L1"]["density"].get<double>());
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, Sod, testing::Values("predictor_corrector", "leapfrog", "individual_steps"));

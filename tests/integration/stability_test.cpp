@@ -5,7 +5,8 @@
 // the energy drift within twice the measured drift. Each case with both integrators: the
 // leapfrog against the same accuracy bounds, its energy drift against twice its own; and
 // with individual time steps (all but the multimass water_air_tube), against the same
-// bounds but a few of their own and twice their own drift.
+// bounds but a few of their own and twice their own drift. And the changes to the scheme
+// that paid against a classic failure, each on its case (variant_cases below).
 // Bounds: docs/validation.md, "The stability suite (cases/stability/)" (the first row of each
 // case, and the table of its measures), and for water_air_tube (its mm_on 0.0025 row):
 // docs/validation.md, "Material interfaces (cases/materials/, cases/stability/water_air_tube.toml)".
@@ -33,6 +34,9 @@ struct Case {
   double energy_drift;
   double min_pressure = 0.0;  // floor on the smallest pressure any particle had (a stiffened
                               // gas admits tension, p > -p_inf)
+  std::string variant = {};             // a change to the paper's scheme, and its keys
+  std::vector<std::string> set = {};
+  std::string key() const { return variant.empty() ? name : name + "_" + variant; }
 };
 
 // Twice the leapfrog's measured drift at the same resolution: docs/validation.md,
@@ -40,7 +44,9 @@ struct Case {
 const std::map<std::string, double> leapfrog_energy_drift = {
     {"toro_1", 4.3e-05}, {"toro_2", 2.9e-04},   {"toro_3", 7.7e-06},           {"toro_4", 7.0e-06},
     {"toro_5", 1.7e-04}, {"leblanc", 8.9e-05}, {"mach9_reflection", 1.1e-04}, {"noh_2d", 2.2e-03},
-    {"water_air_tube", 1.5e-04}, {"sedov_2d", 3.4e-03}, {"woodward_colella", 8.0e-05}};
+    {"water_air_tube", 1.5e-04}, {"sedov_2d", 3.4e-03}, {"woodward_colella", 8.0e-05},
+    {"leblanc_jump_width_1", 1.3e-05}, {"sedov_2d_alpha_max_1_limiter", 2.5e-03},
+    {"woodward_colella_alpha_max_1_limiter", 1.2e-03}};
 
 // Twice the measured drift with individual time steps at the same resolution:
 // docs/validation.md, "Individual time steps".
@@ -64,7 +70,7 @@ double bound_of(const std::string& c, const std::string& k, double bound, const 
 }
 
 // What ctest's test list shows of a case: its name.
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const Case& c, std::ostream* os) { *os << c.key(); }
 
 class Stability : public testing::TestWithParam<std::tuple<Case, std::string>> {};
 
@@ -72,9 +78,10 @@ TEST_P(Stability, CompletesPositiveAndAccurate) {
   const Case& c = std::get<0>(GetParam());
   const std::string& integrator = std::get<1>(GetParam());
   test::TempDir dir("stability");
-  const Scene scene = parse_scene_file(
-      test::source_path("cases/stability/" + c.name + ".toml"),
-      test::with_integrator({"resolution.spacing=" + std::to_string(c.spacing), "output.interval=0"}, integrator));
+  std::vector<std::string> overrides = {"resolution.spacing=" + std::to_string(c.spacing), "output.interval=0"};
+  overrides.insert(overrides.end(), c.set.begin(), c.set.end());
+  const Scene scene =
+      parse_scene_file(test::source_path("cases/stability/" + c.name + ".toml"), test::with_integrator(overrides, integrator));
   const auto s = run_scene(scene, {dir / "run", 0, false, false});
   ASSERT_EQ(s["status"], "completed");
   const auto& pos = s["positivity"];
@@ -91,8 +98,8 @@ TEST_P(Stability, CompletesPositiveAndAccurate) {
     RecordProperty(k, std::to_string(v));
     EXPECT_LT(std::abs(v), bound_of(c.name, k, bound, integrator)) << k;
   }
-  const double drift = integrator == "leapfrog"           ? leapfrog_energy_drift.at(c.name)
-                       : integrator == "individual_steps" ? individual_steps_energy_drift.at(c.name)
+  const double drift = integrator == "leapfrog"           ? leapfrog_energy_drift.at(c.key())
+                       : integrator == "individual_steps" ? individual_steps_energy_drift.at(c.key())
                                                           : c.energy_drift;
   RecordProperty("energy_drift", std::to_string(s["conservation"]["energy"]["relative_drift"].get<double>()));
   EXPECT_LT(s["conservation"]["energy"]["relative_drift"].get<double>(), drift);
@@ -118,6 +125,29 @@ const std::vector<Case> cases = {
         // resolution (docs/validation.md, "The stability suite").
         Case{"woodward_colella", 0.001, {{"density", 0.0243}, {"velocity", 0.0582}, {"pressure", 1.35}, {"internal_energy", 8.33}}, {{"peak_density_error_relative", 0.132}}, 8.0e-05}};
 
+// The changes against the classic failures that paid, each on the case it is for: the blended
+// initial jump on LeBlanc's shock, alpha_max = 1 with the conductivity's viscous limiter on
+// the Sedov peak and the Woodward-Colella spike (which also raises their L1 velocity and
+// pressure errors and their energy drift; the bounds hold those too). Bounds: the larger of
+// the two integrators' values + 10 %, the drift twice each integrator's own;
+// docs/validation.md, "Changes against the classic failures".
+const std::vector<Case> variant_cases = {
+        Case{"leblanc", 0.02, {{"density", 0.00314}, {"velocity", 0.0450}, {"pressure", 0.000198}, {"internal_energy", 0.0200}}, {{"right_shock_x_error", 0.575}}, 4.4e-06, 0.0, "jump_width_1", {"resolution.jump_width=1"}},
+        Case{"sedov_2d", 0.02, {{"density", 0.177}, {"velocity", 0.126}, {"pressure", 0.129}}, {{"shell_peak_density_relative_error", 0.342}, {"shock_radius_error", 0.0130}}, 6.4e-03, 0.0, "alpha_max_1_limiter", {"viscosity.alpha_max=1", "conductivity.viscous_limiter=true"}},
+        Case{"woodward_colella", 0.001, {{"density", 0.0181}, {"velocity", 0.081}, {"pressure", 1.36}, {"internal_energy", 5.30}}, {{"peak_density_error_relative", 0.0165}}, 7.4e-04, 0.0, "alpha_max_1_limiter", {"viscosity.alpha_max=1", "conductivity.viscous_limiter=true"}}};
+
+// The variants' bounds tell them from the paper's scheme: Sedov's shell peak with alpha_max =
+// 2.5 and no limiter is outside the variant's bound (measured -39.6 %, the table's base row).
+TEST(StabilityVariants, ShellPeakBoundFiresOnThePapersScheme) {
+  test::TempDir dir("stability_shell_peak");
+  const Scene scene = parse_scene_file(test::source_path("cases/stability/sedov_2d.toml"),
+                                       {"resolution.spacing=0.02", "output.interval=0",
+                                        "time.integrator=\"predictor_corrector\""});
+  const auto s = run_scene(scene, {dir / "run", 0, false, false});
+  ASSERT_EQ(s["status"], "completed");
+  EXPECT_GT(std::abs(s["errors"]["metrics"]["shell_peak_density_relative_error"].get<double>()), 0.342);
+}
+
 // Individual time steps do not run the multimass correction (water_air_tube).
 std::vector<Case> single_mass_cases() {
   std::vector<Case> out;
@@ -128,11 +158,15 @@ std::vector<Case> single_mass_cases() {
 
 std::string case_name(const testing::TestParamInfo<std::tuple<Case, std::string>>& info) {
   const std::string& in = std::get<1>(info.param);
-  return std::get<0>(info.param).name + (in == "predictor_corrector" ? "" : "_" + in);
+  return std::get<0>(info.param).key() + (in == "predictor_corrector" ? "" : "_" + in);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, Stability,
                          testing::Combine(testing::ValuesIn(cases), testing::Values("predictor_corrector", "leapfrog")),
+                         case_name);
+INSTANTIATE_TEST_SUITE_P(Variants, Stability,
+                         testing::Combine(testing::ValuesIn(variant_cases),
+                                          testing::Values("predictor_corrector", "leapfrog")),
                          case_name);
 INSTANTIATE_TEST_SUITE_P(IndividualSteps, Stability,
                          testing::Combine(testing::ValuesIn(single_mass_cases()), testing::Values("individual_steps")),

@@ -277,6 +277,27 @@ TEST(SceneValidation, GlassStartNeedsAPeriodicTwoDimensionalBox) {
   EXPECT_NE(trap.find("a glass start does not run with [obstacles]"), std::string::npos) << trap;
 }
 
+TEST(SceneValidation, JumpWidthIsAFewSpacingsAndNotWithObstacles) {
+  EXPECT_EQ(parse_scene_file(test::source_path("cases/sod_1d.toml"), {"resolution.jump_width=1"}).jump_width, 1.0);
+  EXPECT_EQ(parse_scene_file(test::source_path("cases/sod_1d.toml")).jump_width, 0.0);
+  const auto negative = issues_of(good, {"resolution.jump_width=-1"});
+  EXPECT_NE(negative.find("resolution.jump_width"), std::string::npos) << negative;
+  const auto trap = issues_of_file(test::source_path("cases/trap/shock_trap.toml"), {"resolution.jump_width=1"});
+  EXPECT_NE(trap.find("resolution.jump_width: expected 0: blended jumps do not run with [obstacles] yet"),
+            std::string::npos)
+      << trap;
+}
+
+TEST(SceneValidation, ConductivityViscousLimiterNeedsTheViscositySwitch) {
+  const std::string sedov = test::source_path("cases/stability/sedov_2d.toml");
+  EXPECT_TRUE(parse_scene_file(sedov, {"conductivity.viscous_limiter=true"}).conductivity.params.viscous_limiter);
+  const auto constant = issues_of_file(sedov, {"conductivity.viscous_limiter=true", "viscosity.switch=\"none\""});
+  EXPECT_NE(constant.find("conductivity.viscous_limiter: expected false: the limiter caps kappa by the viscosity "
+                          "switch's alpha"),
+            std::string::npos)
+      << constant;
+}
+
 TEST(SceneValidation, ObstacleTreatmentAndItsKeys) {
   const std::string trap = std::string(BLASTSPH_SOURCE_DIR) + "/cases/trap/shock_trap.toml";
   EXPECT_EQ(parse_scene_file(trap).obstacles.treatment, ObstacleTreatment::Mirror);

@@ -120,6 +120,41 @@ TEST(ConductivitySwitch, RisesAtShockAndContact) {
   EXPECT_LT(far, 0.01 * shock);
 }
 
+TEST(ConductivitySwitch, ViscousLimiterFollowsSphenix) {
+  ConductivitySwitchParams prm;
+  prm.kappa_max = 0.8;
+  EXPECT_DOUBLE_EQ(viscous_kappa_limit(0.0, 2.5, prm), 0.8);
+  EXPECT_DOUBLE_EQ(viscous_kappa_limit(1.25, 2.5, prm), 0.4);
+  EXPECT_DOUBLE_EQ(viscous_kappa_limit(2.5, 2.5, prm), 0.0);
+}
+
+// With the limiter no particle keeps more conductivity than kappa_max (1 - alpha_ngb /
+// alpha_max) allows, its own alpha among alpha_ngb; without it the shock breaks that cap. Toro's
+// test 3 (pressure ratio 1e5), where the switch takes alpha near alpha_max: in Sod's shock it
+// stays below 0.7 and the cap (above 0.7) never binds.
+double largest_kappa_over_cap(bool limiter, double* shock_kappa) {
+  test::Stepper<1> run(sod, {std::string("conductivity.viscous_limiter=") + (limiter ? "true" : "false"),
+                             "region[0].pressure=1000.0", "region[1].pressure=0.01", "region[1].density=1.0"});
+  const double t = run.step(150);
+  auto& P = run.P();
+  double worst = -1.0;
+  for (std::size_t i = 0; i < P.n_real; ++i) worst = std::max(worst, P.kappa[i] - (1.0 - P.alpha[i] / 2.5));
+  const double xs = 23.52 * t;  // Toro's right shock speed
+  *shock_kappa = max_in(P, P.kappa, xs - 0.02, xs + 0.01);
+  return worst;
+}
+
+TEST(ConductivitySwitch, ViscousLimiterKeepsTheConductivityOutOfTheShock) {
+  double with = 0.0, without = 0.0;
+  const double over_with = largest_kappa_over_cap(true, &with), over_without = largest_kappa_over_cap(false, &without);
+  RecordProperty("kappa_shock_limited", std::to_string(with));
+  RecordProperty("kappa_shock", std::to_string(without));
+  RecordProperty("over_cap_without", std::to_string(over_without));
+  EXPECT_LE(over_with, 1e-15);
+  EXPECT_GT(over_without, 0.0);  // the cap the limiter enforces
+  EXPECT_LT(with, without);
+}
+
 // A small-amplitude sound wave in a periodic box: both switches, started at their maximum,
 // must decay (they see no shock), at the rate tau = h / (0.05 v_sig).
 TEST(Switches, DecayInASmoothSoundWave) {
