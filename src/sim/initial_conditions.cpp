@@ -184,7 +184,8 @@ Particles<D> build_particles(const Scene& scene, const MaterialTable& materials,
   // Blended jumps (sim/jump_smoothing.hpp): the regions' states averaged before they become
   // masses and energies; charges stay out of it.
   JumpState<D> blend;
-  if (scene.jump_width > 0.0) {
+  const bool blended = scene.jump_width > 0.0;
+  if (blended) {
     for (const Seed& s : kept) {
       const RegionSpec& reg = scene.regions[s.region];
       blend.x.push_back(s.x);
@@ -195,7 +196,6 @@ Particles<D> build_particles(const Scene& scene, const MaterialTable& materials,
     }
     smooth_jumps(blend, scene.domain, scene.jump_width);
   }
-  const bool blended = scene.jump_width > 0.0;
   for (std::size_t i = 0; i < kept.size(); ++i) {
     const Seed& s = kept[i];
     const RegionSpec& reg = scene.regions[s.region];

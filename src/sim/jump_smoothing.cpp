@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sph/cell_grid.hpp"
+
 namespace bsph {
 
 template <int D>
@@ -11,81 +13,64 @@ void smooth_jumps(JumpState<D>& s, const DomainSpec& domain, double width) {
   if (width <= 0.0 || n == 0) return;
   std::vector<double> sigma(n);
   double cut = 0.0;  // the widest reach, 3 sigma
+  std::array<std::vector<double>, D> xs;
+  for (int d = 0; d < D; ++d) xs[d].resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     sigma[i] = width * std::pow(s.volume[i], 1.0 / D);
     cut = std::max(cut, 3.0 * sigma[i]);
+    for (int d = 0; d < D; ++d) xs[d][i] = s.x[i][d];
   }
-  // Cells at least `cut` wide: every particle within reach lies in the 3^D cells around.
-  std::array<long, D> cells;
-  std::array<double, D> length, cell;
+  CellGrid<D> grid;
+  grid.build(xs, n, cut);
+  std::array<double, D> length;
   std::array<bool, D> periodic;
   for (int d = 0; d < D; ++d) {
     length[d] = domain.max[d] - domain.min[d];
-    cells[d] = std::max(1L, static_cast<long>(std::floor(length[d] / cut)));
-    cell[d] = length[d] / static_cast<double>(cells[d]);
     periodic[d] = domain.faces[d][0] == FaceKind::Periodic;
   }
-  auto coord = [&](const std::array<double, D>& x, int d) {
-    return std::clamp(static_cast<long>(std::floor((x[d] - domain.min[d]) / cell[d])), 0L, cells[d] - 1);
-  };
-  long total = 1;
-  for (int d = 0; d < D; ++d) total *= cells[d];
-  std::vector<std::vector<std::uint32_t>> members(static_cast<std::size_t>(total));
-  for (std::size_t i = 0; i < n; ++i) {
-    long flat = 0;
-    for (int d = D - 1; d >= 0; --d) flat = flat * cells[d] + coord(s.x[i], d);
-    members[static_cast<std::size_t>(flat)].push_back(static_cast<std::uint32_t>(i));
-  }
-
+  // A periodic axis: the particle is also looked for one period either way, and a neighbour
+  // counts through the image that is its nearest (in a box shorter than two reaches it would
+  // otherwise come in twice).
+  constexpr int images = D == 1 ? 3 : 9;
+  const bool any_periodic = std::find(periodic.begin(), periodic.end(), true) != periodic.end();
   const double edge = std::exp(-4.5);  // the Gaussian at the cut, 3 sigma
+
   std::vector<double> rho(s.rho), p(s.p);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     if (s.group[i] < 0) continue;
     double sw = 0.0, sr = 0.0, sp = 0.0;
     bool differs = false;
-    // The distinct cells within one of the particle's own on each axis (all of them on a
-    // periodic axis of fewer than 3 cells, which would otherwise come round twice).
-    std::array<std::array<long, 3>, D> near;
-    std::array<int, D> count;
-    for (int d = 0; d < D; ++d) {
-      const long c = coord(s.x[i], d);
-      count[d] = 0;
-      if (periodic[d] && cells[d] < 3) {
-        for (long a = 0; a < cells[d]; ++a) near[d][count[d]++] = a;
-      } else {
-        for (long a = c - 1; a <= c + 1; ++a)
-          if (periodic[d])
-            near[d][count[d]++] = (a + cells[d]) % cells[d];
-          else if (a >= 0 && a < cells[d])
-            near[d][count[d]++] = a;
+    for (int image = 0; image < images; ++image) {
+      Vec<D> q;
+      bool skip = false;
+      for (int d = 0, code = image; d < D; ++d, code /= 3) {
+        const int shift = code % 3 == 2 ? -1 : code % 3;  // 0, +1, -1 periods
+        skip = skip || (shift != 0 && !periodic[d]);
+        q[d] = s.x[i][d] + shift * length[d];
       }
-    }
-    std::array<int, D> k{};
-    for (;;) {
-      long flat = 0;
-      for (int d = D - 1; d >= 0; --d) flat = flat * cells[d] + near[d][k[d]];
-      for (std::uint32_t j : members[static_cast<std::size_t>(flat)]) {
-        if (s.group[j] != s.group[i]) continue;
-        double r2 = 0.0;
-        for (int d = 0; d < D; ++d) {
-          double dx = s.x[j][d] - s.x[i][d];
-          if (periodic[d]) dx -= length[d] * std::round(dx / length[d]);
-          r2 += dx * dx;
+      if (skip) continue;
+      grid.for_each_within(q, 3.0 * sigma[i], [&](std::uint32_t j, const Vec<D>&, double r2) {
+        if (s.group[j] != s.group[i]) return;
+        if (any_periodic) {  // only through the nearest image
+          double nearest = 0.0;
+          for (int d = 0; d < D; ++d) {
+            double e = s.x[j][d] - s.x[i][d];
+            if (periodic[d]) e -= length[d] * std::round(e / length[d]);
+            nearest += e * e;
+          }
+          if (nearest < r2 - 1e-12 * (r2 + nearest)) return;
         }
-        // Shifted to vanish at the cut: a lattice neighbour exactly 3 sigma away (one spacing
-        // apart at width 1) then weighs nothing on either side of the rounding, and a step
+        // Shifted to vanish at the cut: a lattice neighbour exactly 3 sigma away (three
+        // spacings at width 1) then weighs nothing on either side of the rounding, and a step
         // blends the same from both sides.
         const double w = std::max(0.0, std::exp(-0.5 * r2 / (sigma[i] * sigma[i])) - edge) * s.volume[j];
-        if (w == 0.0) continue;
+        if (w == 0.0) return;
         sw += w;
         sr += w * s.rho[j];
         sp += w * s.p[j];
         differs = differs || s.rho[j] != s.rho[i] || s.p[j] != s.p[i];
-      }
-      int d = 0;
-      while (d < D && ++k[d] == count[d]) k[d++] = 0;
-      if (d == D) break;
+      });
     }
     if (!differs) continue;
     rho[i] = sr / sw;
