@@ -183,7 +183,7 @@ def main(argv):
     disp = Show(source, view)
     disp.SetRepresentationType("Surface" if args.revolve else "Points")
     # Obstacle outlines, and the wall particles (shown only where they act: the skew-gradient
-    # walls; with mirror surfaces they are in the pipeline, hidden).
+    # walls and the fixed ghosts; with mirror surfaces they are in the pipeline, hidden).
     for name in ("obstacles.vtp", "walls.vtp"):
         path = os.path.join(d, "geometry", name)
         if os.path.exists(path):
@@ -193,7 +193,7 @@ def main(argv):
             gd.AmbientColor = gd.DiffuseColor = [0.25, 0.25, 0.25] if name == "obstacles.vtp" else [0.6, 0.6, 0.6]
             gd.SetRepresentationType("Wireframe" if name == "obstacles.vtp" else "Points")
             gd.LineWidth = 2.0
-            if name == "walls.vtp" and OBSTACLE_TREATMENT != "skew_gradient":
+            if name == "walls.vtp" and OBSTACLE_TREATMENT == "mirror":
                 Hide(g, view)
     Render(view)  # the first render resets the camera: frame the domain after it
     if args.revolve:

@@ -21,8 +21,12 @@ bool SkewGradientWalls<D>::after_density(Particles<D>& P, GhostTable& ghosts, co
   fluid_.assign(P.size(), 1);
   for (std::size_t k = P.n_real; k < P.size(); ++k) fluid_[k] = ghosts.origin_of(k) < P.n_real;
   switch (cfg_.kernel) {
-    case KernelType::WendlandC6: update<WendlandC6<D>>(P, grid, fluid_.data()); break;
-    case KernelType::CubicSpline: update<CubicSpline<D>>(P, grid, fluid_.data()); break;
+    case KernelType::WendlandC6:
+      fixed_ghosts() ? update_ghosts<WendlandC6<D>>(P, grid, fluid_.data()) : update<WendlandC6<D>>(P, grid, fluid_.data());
+      break;
+    case KernelType::CubicSpline:
+      fixed_ghosts() ? update_ghosts<CubicSpline<D>>(P, grid, fluid_.data()) : update<CubicSpline<D>>(P, grid, fluid_.data());
+      break;
   }
   for (std::size_t k = 0; k < size(); ++k) ghosts.weight[first_ + k] = weight(k);
   return true;
@@ -31,7 +35,7 @@ bool SkewGradientWalls<D>::after_density(Particles<D>& P, GhostTable& ghosts, co
 template <int D>
 void SkewGradientWalls<D>::summarize(nlohmann::json& summary, std::vector<std::string>&) const {
   auto& o = summary["obstacles"];
-  o["treatment"] = "skew_gradient";
+  o["treatment"] = fixed_ghosts() ? "fixed_ghosts" : "skew_gradient";
   o["wall_particles"] = surface_count();
   o["virtual_particles"] = size() - surface_count();
   o["dry_wall_particles_last"] = dry();

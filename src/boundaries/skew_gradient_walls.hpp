@@ -24,7 +24,13 @@
 //  - wall and virtual particles keep h = eta dx (their lattice) and each stands for
 //    nu = n dx^D fluid particles in every sum, n its extrapolated number density: the lattice
 //    is fixed at dx while the fluid it mirrors may be compressed.
-// Status: this does not yet hold the Mach 9.4 blast (decisions.md has the measurements).
+// Status: this does not hold the Mach 9.4 blast (decisions.md has the measurements).
+//
+// The same lattice as fixed ghost particles (SkewWallConfig::mirror_point; the scene's
+// treatment = "fixed_ghosts"): each particle instead takes the fluid at its own mirror point
+// (boundaries/mirror_points.hpp, Marrone et al. 2011), velocity reflected, and the h of the
+// fluid there, no less than the lattice spacing. That holds both air at rest and the blast
+// (docs/decisions.md, "Obstacle walls").
 //
 // As a boundary: the wall and virtual particles are its ghosts, each weighing nu in the sums
 // and trading no mass; after the density stage they take Eqs. (28)-(31) from the fluid, its
@@ -34,11 +40,13 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "boundaries/boundary.hpp"
+#include "boundaries/mirror_points.hpp"
 #include "boundaries/wall_geometry.hpp"
 #include "sph/cell_grid.hpp"
 #include "sph/kernel.hpp"
@@ -64,6 +72,11 @@ struct SkewWallConfig {
   // the first array's base (docs/decisions.md, "Obstacle walls").
   bool tangential = true;
   KernelType kernel = KernelType::WendlandC6;  // of the fluid's sums, which the walls' average uses too
+  // Fixed ghost particles: each particle's state from the fluid at its mirror point instead of
+  // Eqs. (28)-(31), with h = the fluid's h there, kept within [dx, eta dx]: below one lattice
+  // spacing the lattice no longer samples the kernel (at h >= 0.5 dx the flat-wall reflection
+  // was worse; docs/validation.md, "The wall treatments under the blast").
+  bool mirror_point = false;
 };
 
 // The state a wall or virtual particle carries into the fluid's sums.
@@ -100,6 +113,7 @@ class SkewGradientWalls final : public Boundary<D> {  // made for D = 2 only: ob
     ar.section("skew-gradient walls");
     ar.expect(layer_.size(), "the number of wall and virtual particles");
     ar(avg_, lo_, hi_, grad_, material_, state_, first_, dry_count_, fluid_);
+    if (mirror_) ar(h_);
   }
 
   // Appends every wall and virtual particle, with the state of the last update, as
@@ -110,6 +124,10 @@ class SkewGradientWalls final : public Boundary<D> {  // made for D = 2 only: ob
   // are fluid (reals and their images). Writes the new state into the injected entries.
   template <class K>
   void update(Particles<D>& P, const CellGrid<D>& grid, const std::uint8_t* fluid);
+  // The fixed ghosts' state instead (cfg.mirror_point): the fluid at each mirror point.
+  template <class K>
+  void update_ghosts(Particles<D>& P, const CellGrid<D>& grid, const std::uint8_t* fluid);
+  bool fixed_ghosts() const { return mirror_.has_value(); }
 
   // Wall particles that found no fluid within reach at the last update (they keep their
   // last state).
@@ -144,6 +162,8 @@ class SkewGradientWalls final : public Boundary<D> {  // made for D = 2 only: ob
   std::vector<std::array<Vec<D>, nq>> grad_;
   std::vector<std::int32_t> material_;
   std::vector<WallState<D>> state_;  // per particle, as injected
+  std::vector<double> h_;            // per particle: its h in the fluid's sums
+  std::optional<MirrorPoints> mirror_;  // fixed ghosts only
   std::size_t first_ = 0, dry_count_ = 0;
   std::vector<std::uint8_t> fluid_;  // per entry: fluid (a real or an image of one)
 };
@@ -181,6 +201,8 @@ SkewGradientWalls<D>::SkewGradientWalls(const WallGeometry& g, SkewWallConfig cf
       }
     }
   }
+  if (cfg_.mirror_point) mirror_.emplace(g);
+  h_.assign(N, cfg_.eta * g.spacing);
   state_.resize(N);
   for (std::size_t k = 0; k < N; ++k) {
     Vec<D> x;
@@ -216,7 +238,7 @@ void SkewGradientWalls<D>::inject(Particles<D>& P) {
     P.n[e] = s.n;
     P.rho[e] = s.rho;
     P.m[e] = s.rho / s.n;
-    P.h[e] = cfg_.eta * geom_.spacing;
+    P.h[e] = h_[k];
     P.omega[e] = 1.0;
     P.p[e] = s.p;
     P.c[e] = s.c;
@@ -357,6 +379,37 @@ void SkewGradientWalls<D>::update(Particles<D>& P, const CellGrid<D>& grid, cons
     P.u[e] = st.u;
     P.material[e] = st.material;
   }
+}
+
+template <int D>
+template <class K>
+void SkewGradientWalls<D>::update_ghosts(Particles<D>& P, const CellGrid<D>& grid, const std::uint8_t* fluid) {
+  const double h_cap = cfg_.eta * geom_.spacing;
+  std::size_t dry = 0;
+#pragma omp parallel for schedule(dynamic, 32) reduction(+ : dry)
+  for (std::size_t k = 0; k < size(); ++k) {
+    WallState<D> st;
+    double h = h_cap;
+    if (!mirror_->template interpolate<K>(k, P, grid, fluid, h_cap, st, h)) {
+      ++dry;  // keeps the state it was injected with
+      continue;
+    }
+    const Vec<D> nm = mirror_->normal(k);
+    st.v = cfg_.no_slip ? Vec<D>(-st.v) : Vec<D>(st.v - (2.0 * st.v.dot(nm)) * nm);
+    state_[k] = st;
+    h_[k] = std::min(std::max(h, geom_.spacing), h_cap);
+    const std::size_t e = first_ + k;
+    for (int d = 0; d < D; ++d) P.v[d][e] = st.v[d];
+    P.n[e] = st.n;
+    P.rho[e] = st.rho;
+    P.m[e] = st.rho / st.n;
+    P.h[e] = h_[k];
+    P.p[e] = st.p;
+    P.c[e] = st.c;
+    P.u[e] = st.u;
+    P.material[e] = st.material;
+  }
+  dry_count_ = dry;
 }
 
 extern template class SkewGradientWalls<2>;

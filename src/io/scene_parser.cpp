@@ -732,12 +732,14 @@ struct Parser {
       t->issue("geometry", "give exactly one of geometry (a blastsph-geometry input, run at this scene's spacing) "
                            "or walls (a wall-particle file made beforehand)");
     o.no_slip = t->string("slip", {"free", "no"}).value_or("free") == "no";
-    o.treatment = t->string("treatment", {"mirror", "skew_gradient"}).value_or("mirror") == "mirror"
-                      ? ObstacleTreatment::Mirror
-                      : ObstacleTreatment::SkewGradient;
-    if (o.treatment == ObstacleTreatment::Mirror)
+    const std::string treatment = t->string("treatment", {"mirror", "skew_gradient", "fixed_ghosts"}).value_or("mirror");
+    o.treatment = treatment == "mirror"          ? ObstacleTreatment::Mirror
+                  : treatment == "fixed_ghosts" ? ObstacleTreatment::FixedGhosts
+                                                : ObstacleTreatment::SkewGradient;
+    if (o.treatment != ObstacleTreatment::SkewGradient)
       for (const char* key : {"skew", "gradient"})
-        if (t->has(key)) t->issue(key, "only with treatment = \"skew_gradient\" (the mirror treatment has no wall particles)");
+        if (t->has(key))
+          t->issue(key, fmt::format("only with treatment = \"skew_gradient\" (the {} treatment has no skew gradient)", treatment));
     o.skew = t->number_or("skew", o.skew, Bound::positive());
     o.corrected = t->string("gradient", {"corrected", "as_printed"}).value_or("corrected") == "corrected";
     o.layers = static_cast<int>(t->integer_or("layers", static_cast<long>(std::ceil(2.0 * s.kernel.eta)), {1.0, 50.0, false, false}));

@@ -175,6 +175,8 @@ std::string resolved_scene_toml(const Scene& s) {
     toml::table t{{"slip", o.no_slip ? "no" : "free"}, {"put_back", o.put_back}};
     if (o.treatment == ObstacleTreatment::Mirror) {
       t.insert("treatment", "mirror");
+    } else if (o.treatment == ObstacleTreatment::FixedGhosts) {
+      t.insert("treatment", "fixed_ghosts");
     } else {
       t.insert("treatment", "skew_gradient");
       t.insert("skew", o.skew);

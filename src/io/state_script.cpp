@@ -24,8 +24,9 @@ std::string state_script(const Scene& scene) {
   nlohmann::json materials = nlohmann::json::array();
   for (const auto& m : scene.materials) materials.push_back(m.name);
   const char* treatment = !scene.obstacles.enabled                                   ? "none"
-                          : scene.obstacles.treatment == ObstacleTreatment::Mirror ? "mirror"
-                                                                                     : "skew_gradient";
+                          : scene.obstacles.treatment == ObstacleTreatment::Mirror      ? "mirror"
+                          : scene.obstacles.treatment == ObstacleTreatment::FixedGhosts ? "fixed_ghosts"
+                                                                                          : "skew_gradient";
   std::string head = fmt::format(
       "# ParaView state of the blastsph run {name} (blastsph {version}).\n"
       "#   In ParaView: View > Python Shell > Run Script, or  paraview --script=state.py\n"

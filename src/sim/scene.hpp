@@ -224,9 +224,10 @@ struct WallLoadSpec {
 
 // Rigid obstacles (2D): polygons or wedge arrays described for blastsph-geometry. Their
 // surfaces act by local mirror images of the fluid (boundaries/obstacle_mirrors.hpp, the
-// default) or by the paper's skew-gradient wall particles, Eqs. (28)-(31), which do not yet
-// hold a strong shock (docs/decisions.md, "Obstacle walls").
-enum class ObstacleTreatment { Mirror, SkewGradient };
+// default), by the paper's skew-gradient wall particles, Eqs. (28)-(31), which do not hold a
+// strong shock, or by the same wall lattice as fixed ghost particles that take the fluid at
+// their mirror points (boundaries/mirror_points.hpp; docs/decisions.md, "Obstacle walls").
+enum class ObstacleTreatment { Mirror, SkewGradient, FixedGhosts };
 struct ObstaclesSpec {
   bool enabled = false;
   ObstacleTreatment treatment = ObstacleTreatment::Mirror;

@@ -107,8 +107,8 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* 
                                      oc.outflow ? "outflow at x_max, " : "", oc.depth));
   }
 
-  // Rigid obstacles by mirror images (boundaries/obstacle_mirrors.hpp) or by the
-  // skew-gradient treatment (boundaries/skew_gradient_walls.hpp); with either, particles
+  // Rigid obstacles by mirror images (boundaries/obstacle_mirrors.hpp) or by a wall lattice,
+  // skew-gradient or fixed ghosts (boundaries/skew_gradient_walls.hpp); with each, particles
   // found inside are put back (boundaries/obstacle_put_back.hpp). Obstacles are planar: the
   // scene parser refuses them in 1D, and only the 2D assembly has them.
   std::unique_ptr<Boundary<D>> put_back;
@@ -127,6 +127,7 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* 
         wc.eta = scene.kernel.eta;
         wc.corrected = scene.obstacles.corrected;
         wc.kernel = scene.kernel.type;
+        wc.mirror_point = scene.obstacles.treatment == ObstacleTreatment::FixedGhosts;
         const double n_lattice = 1.0 / (obstacles->spacing * obstacles->spacing);
         auto walls = std::make_unique<SkewGradientWalls<D>>(*obstacles, wc, [&](const Vec<D>& x) {
           const PointState ps = region_state_at(scene, sim->materials, {x[0], x[1]});
@@ -141,11 +142,12 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* 
         });
         std::size_t corners = 0;
         for (auto c : obstacles->corner) corners += c;
-        sim->notes.push_back(fmt::format("obstacles: {} from {}, {} wall and {} virtual particles ({} at corners), {} slip, "
-                                         "skew c = {:g}, {} gradient",
+        sim->notes.push_back(fmt::format("obstacles: {} from {}, {} wall and {} virtual particles ({} at corners), {} slip, {}",
                                          obstacles->obstacles.size(), obstacles->source, walls->surface_count(),
                                          walls->size() - walls->surface_count(), corners, wc.no_slip ? "no" : "free",
-                                         wc.skew, wc.corrected ? "corrected" : "as-printed"));
+                                         wc.mirror_point ? std::string("fixed ghosts (the fluid at their mirror points)")
+                                                         : fmt::format("skew c = {:g}, {} gradient", wc.skew,
+                                                                       wc.corrected ? "corrected" : "as-printed")));
         list.push_back(std::move(walls));
       }
     }

@@ -1,7 +1,8 @@
 // Scenes with rigid obstacles (cases/trap/): the solver runs blastsph-geometry at the
 // scene's spacing, drops the lattice cells the obstacles cover and makes their surfaces by
 // mirror images of the fluid (boundaries/obstacle_mirrors.hpp) or, where a test says so, by
-// the paper's skew-gradient wall particles (boundaries/skew_gradient_walls.hpp).
+// the paper's skew-gradient wall particles or the same lattice as fixed ghosts
+// (boundaries/skew_gradient_walls.hpp, boundaries/mirror_points.hpp).
 // Bounds: docs/validation.md, "Obstacles: geometry tool, mirror-image surfaces, skew-gradient walls (cases/trap/)",
 // the item each test names.
 #include <gtest/gtest.h>
@@ -48,6 +49,38 @@ TEST(FlatWallPolygon, ReflectsTheMach9ShockExactlyAsTheMirrorWall) {
   EXPECT_EQ(o["particles_inside_max"].get<long>(), 0);
   EXPECT_EQ(o["bounced"].get<long>(), 0);
   EXPECT_LT(std::abs(polygon["errors"]["metrics"]["reflected_pressure_relative_error"].get<double>()), 0.01);
+}
+
+// The same reflection with the slab's surface made by the wall lattice (dx 8e-3, 0.3 ms).
+// As fixed ghosts (each taking the fluid at its mirror point) it matches the mirror surface:
+// reflected pressure +0.32 % (mirror +0.15 %), the reflected shock 1.02 spacings behind the
+// exact one (mirror 1.08), L1(rho) 0.274 (mirror 0.259). With the paper's skew-gradient state
+// the same checks fire: +9.7 %, 7.2 spacings, 1.63, since every layer carries one wall
+// particle's average over a support of fluid, which reflects the arriving stream's velocity
+// into the gas already at rest (item "The wall treatments under the blast"). Bounds: about
+// 1.3-3 times the fixed ghosts' errors, below half the skew-gradient ones.
+TEST(FlatWallPolygon, FixedGhostsReflectTheMach9ShockAsTheMirrorsDo) {
+  auto run = [](const char* treatment) {
+    const auto s = test::run_case("cases/trap/flat_wall_reflection.toml",
+                                  {"resolution.spacing=8e-3", "output.interval=0",
+                                   std::string("obstacles.treatment=\"") + treatment + "\""});
+    EXPECT_EQ(s["status"], "completed") << treatment;
+    EXPECT_EQ(s["obstacles"]["treatment"], treatment);
+    EXPECT_EQ(s["obstacles"]["left_inside_max"].get<long>(), 0) << treatment;
+    return s["errors"];
+  };
+  const auto ghosts = run("fixed_ghosts"), skew = run("skew_gradient");
+  auto p_error = [](const nlohmann::json& e) { return std::abs(e["metrics"]["reflected_pressure_relative_error"].get<double>()); };
+  auto shock_error = [](const nlohmann::json& e) {
+    return std::abs(e["metrics"]["reflected_shock_x_error_in_spacings"].get<double>());
+  };
+  auto l1 = [](const nlohmann::json& e) { return e["L1"]["density"].get<double>(); };
+  EXPECT_LT(p_error(ghosts), 0.01);
+  EXPECT_LT(shock_error(ghosts), 2.0);
+  EXPECT_LT(l1(ghosts), 0.36);
+  EXPECT_GT(p_error(skew), 0.05);  // the checks can fail: the paper's state fails them
+  EXPECT_GT(shock_error(skew), 4.0);
+  EXPECT_GT(l1(skew), 0.8);
 }
 
 // The Mach 9.4 blast (the paper's Friedlander inflow) into the trap at dx 8e-3 until the
@@ -155,6 +188,23 @@ TEST(QuiescentTrap, SkewGradientWallsHoldItAtRestForTenMilliseconds) {
   EXPECT_LT(s["stillness"]["rms_speed"]["late_mean"].get<double>(), 7.8);
   EXPECT_LT(s["stillness"]["density_spread"]["late_mean"].get<double>(), 0.025);
   EXPECT_LT(s["extremes"]["max_speed"]["value"].get<double>(), 120.0);
+}
+
+// Air at rest around the trap with the fixed ghosts, at 4e-3 over 2 ms with the scene's
+// integrator (leapfrog): rms speed 2.42 m/s over 1 .. 2 ms, density spread 0.0077, energy
+// +0.039 %, 31 put back (item "The wall treatments under the blast"; the skew-gradient walls
+// with their better integrator: 5.05 m/s, 0.0155, +0.11 %). The rms bound is the goal we set
+// for a wall treatment that also holds the blast (5 m/s); the others 1.5-2 times the measured.
+TEST(QuiescentTrap, FixedGhostsHoldItAtRest) {
+  const auto s = test::run_case("cases/trap/quiescent_trap.toml", {"obstacles.treatment=\"fixed_ghosts\""});
+  ASSERT_EQ(s["status"], "completed");
+  const auto& o = s["obstacles"];
+  EXPECT_EQ(o["treatment"], "fixed_ghosts");
+  EXPECT_EQ(o["left_inside_max"].get<long>(), 0);
+  EXPECT_LE(o["bounced"].get<long>(), 60);
+  EXPECT_LT(s["stillness"]["rms_speed"]["late_mean"].get<double>(), 5.0);
+  EXPECT_LT(s["stillness"]["density_spread"]["late_mean"].get<double>(), 0.012);
+  EXPECT_LT(std::abs(s["conservation"]["energy"]["relative_drift"].get<double>()), 8e-4);
 }
 
 // And its noise falls with the spacing: the late mean of the rms speed over 1 .. 2 ms at 4e-3

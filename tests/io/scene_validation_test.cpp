@@ -308,6 +308,13 @@ TEST(SceneValidation, ObstacleTreatmentAndItsKeys) {
   const auto kind = issues({"obstacles.treatment=walls"});
   EXPECT_NE(kind.find("obstacles.treatment"), std::string::npos) << kind;
   EXPECT_NE(kind.find("skew_gradient"), std::string::npos) << kind;
+  EXPECT_NE(kind.find("fixed_ghosts"), std::string::npos) << kind;
+  EXPECT_EQ(parse_scene_file(trap, {"obstacles.treatment=fixed_ghosts"}).obstacles.treatment, ObstacleTreatment::FixedGhosts);
+  const auto ghost_skew = issues({"obstacles.treatment=fixed_ghosts", "obstacles.gradient=\"as_printed\""});
+  EXPECT_NE(ghost_skew.find("obstacles.gradient: only with treatment = \"skew_gradient\" (the fixed_ghosts treatment"),
+            std::string::npos)
+      << ghost_skew;
+  EXPECT_TRUE(parse_scene_file(trap, {"obstacles.treatment=fixed_ghosts"}).warnings.empty());
   // With the leapfrog the skew-gradient walls warn that the predictor-corrector holds air at
   // rest better; with the predictor-corrector, or the mirrors, nothing is said.
   const auto warned = parse_scene_file(trap, {"obstacles.treatment=skew_gradient"}).warnings;

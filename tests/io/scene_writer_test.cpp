@@ -81,6 +81,16 @@ TEST(ResolvedScene, KeepsTheBlastComparison) {
   EXPECT_EQ(again.blast.center, s.blast.center);
 }
 
+// Each obstacle treatment survives (the wall lattice's two states are one class in the solver).
+TEST(ResolvedScene, KeepsTheObstacleTreatment) {
+  for (const auto t : {ObstacleTreatment::Mirror, ObstacleTreatment::SkewGradient, ObstacleTreatment::FixedGhosts}) {
+    const char* name = t == ObstacleTreatment::Mirror ? "mirror" : t == ObstacleTreatment::SkewGradient ? "skew_gradient" : "fixed_ghosts";
+    const Scene s = parse_scene_file(test::source_path("cases/trap/shock_trap.toml"), {std::string("obstacles.treatment=") + name});
+    ASSERT_EQ(s.obstacles.treatment, t) << name;
+    EXPECT_EQ(parse_scene_text(resolved_scene_toml(s), "r.toml", {}).obstacles.treatment, t) << name;
+  }
+}
+
 // Every shipped scene's resolved form parses again (the run writes it; a user reruns it).
 TEST(ResolvedScene, EveryShippedCaseParsesAgain) {
   int resolved = 0;
