@@ -18,6 +18,10 @@
 //                   (reads_images: the skew-gradient walls average the fluid's)
 //   after_forces    after the pair forces: corrections to the reals' rates (the mass the
 //                   multimass correction traded with obstacle images goes back)
+//   departed_trades between the leapfrog's steps, after after_step removed reals: the mass
+//                   their last evaluation's trades would still have brought them (the
+//                   partners that stay still trade it in the next first kick); the open
+//                   faces book it with the mass that left
 //   summarize       at the end: its part of summary.json, and lines of the console report
 //
 // A boundary implements only the hooks where it acts; the rest cost a virtual call per
@@ -76,6 +80,7 @@ class Boundary {
   virtual bool reads_images() const { return false; }
   virtual void refresh_images(Particles<D>&, GhostTable&) const {}
   virtual void after_forces(const Particles<D>&, Derivatives<D>&, const ForceStage<D>&) {}
+  virtual void departed_trades(double /*mass*/) {}
   virtual void summarize(nlohmann::json&, std::vector<std::string>& /*report*/) const {}
   // For a checkpoint, both ways (sph/state_archive.hpp): every member its construction does
   // not fix, so that a restarted run goes on as this one would. Stateless boundaries keep

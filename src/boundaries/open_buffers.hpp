@@ -159,6 +159,8 @@ class OpenBuffers final : public Boundary<D> {
   }
 
   const OpenBufferCounts& counts() const { return counts_; }
+  // The trades the particles that left would still have made (Boundary::departed_trades).
+  void departed_trades(double mass) override { counts_.mass_out += mass; }
   void persist(StateArchive& ar) override {
     ar.section("open faces");
     ar(next_id_, mass_, started_, t_, columns_, out_, p_ref_, v_ref_, v_face_, inside_, has_inside_, counts_);

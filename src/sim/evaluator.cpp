@@ -152,7 +152,7 @@ class EvaluatorOf final : public Evaluator<D> {
     for (auto* b : boundaries_) b->persist(ar);
   }
 
-  void between_steps(Particles<D>& P, Derivatives<D>& f, double t) override {
+  void between_steps(Particles<D>& P, Derivatives<D>& f, double t, double rates_act) override {
     // Open faces add and remove reals here as at the predictor-corrector's full step; f
     // follows each particle by its id, and one that just entered starts without rates (its
     // first half kick leaves it at the inflow's velocity).
@@ -165,7 +165,11 @@ class EvaluatorOf final : public Evaluator<D> {
                           .active = {},
                           .since = nullptr};
     for (auto* b : boundaries_) b->after_step(P, ctx);
-    if (P.n_real != ids_.size() || !std::equal(ids_.begin(), ids_.end(), P.id.begin())) follow_ids(P, f);
+    if (P.n_real != ids_.size() || !std::equal(ids_.begin(), ids_.end(), P.id.begin())) {
+      const double departed = follow_ids(P, f);
+      if (departed != 0.0 && rates_act > 0.0)
+        for (auto* b : boundaries_) b->departed_trades(rates_act * departed);
+    }
     if (cfg_.reorder_interval <= 0 || ++full_evaluations_ % cfg_.reorder_interval != 0) return;
     if (reorder(P)) remap(f, P.n_real, [&](std::size_t i) { return static_cast<std::int64_t>(order_[i]); });
   }
@@ -248,16 +252,28 @@ class EvaluatorOf final : public Evaluator<D> {
   }
 
   // Rearranges f from the order of ids_ to the reals' present order; new ids get zero rates.
-  void follow_ids(const Particles<D>& P, Derivatives<D>& f) {
+  // Returns the mass rate (dm/dt) of the particles that left: their partners' rates still
+  // hold the other side of those trades.
+  double follow_ids(const Particles<D>& P, Derivatives<D>& f) {
     std::int64_t top = -1;
     for (std::int64_t id : ids_) top = std::max(top, id);
     slot_.assign(static_cast<std::size_t>(top + 1), -1);
     for (std::size_t k = 0; k < ids_.size(); ++k)
       if (ids_[k] >= 0) slot_[static_cast<std::size_t>(ids_[k])] = static_cast<std::int64_t>(k);
-    remap(f, P.n_real, [&](std::size_t i) {
+    auto source = [&](std::size_t i) {
       const std::int64_t id = P.id[i];
       return id >= 0 && id <= top ? slot_[static_cast<std::size_t>(id)] : std::int64_t{-1};
-    });
+    };
+    double departed = 0.0;
+    if (!f.dmdt.empty()) {
+      stays_.assign(ids_.size(), 0);
+      for (std::size_t i = 0; i < P.n_real; ++i)
+        if (const std::int64_t k = source(i); k >= 0) stays_[static_cast<std::size_t>(k)] = 1;
+      for (std::size_t k = 0; k < ids_.size(); ++k)
+        if (!stays_[k]) departed += f.dmdt[k];
+    }
+    remap(f, P.n_real, source);
+    return departed;
   }
 
   // f's entry i becomes its old entry source(i) (none, 0, where source(i) < 0).
@@ -307,6 +323,7 @@ class EvaluatorOf final : public Evaluator<D> {
   std::vector<std::uint32_t> order_, new_of_old_;
   std::vector<double> scratch_;
   std::vector<std::int64_t> ids_, slot_;  // between steps: the reals' ids before the exchanges
+  std::vector<std::uint8_t> stays_;       // per old entry: its particle is still a real
   std::vector<std::uint8_t> wall_mask_;  // with a measured wall only
   std::vector<double> wall_a_, wall_unit_;
   mutable std::vector<std::uint8_t> bad_;

@@ -31,8 +31,11 @@ class Evaluator {
   // Between two steps of an integrator whose evaluations may not change the particles (the
   // leapfrog), at the state's time t: the boundaries' exchanges of particles (open faces)
   // and, every reorder_interval calls, the re-sorting by the last evaluation's cells, with f
-  // (the derivatives at this state) following every particle.
-  virtual void between_steps(Particles<D>& P, Derivatives<D>& f, double t) = 0;
+  // (the derivatives at this state) following every particle. `rates_act` is how long f's
+  // rates still act on the particles that stay (the leapfrog's first half kick uses them):
+  // what the mass trades of those that left would have brought them over it goes to the
+  // boundaries (departed_trades), so that the open faces' mass balance holds.
+  virtual void between_steps(Particles<D>& P, Derivatives<D>& f, double t, double rates_act) = 0;
   // The neighbour cells of the last evaluation (reals and ghosts at the state it saw; kept
   // valid across the re-sorting between steps) and what its ghosts are images of.
   virtual const CellGrid<D>& cells() const = 0;

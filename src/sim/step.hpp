@@ -55,7 +55,7 @@ void step_once(Evaluator<D>& eval, PredictorCorrector<D>& integrator, Particles<
 template <int D, class OnEvaluation>
 void step_once(Evaluator<D>& eval, Leapfrog<D>& integrator, Particles<D>& P, Derivatives<D>& f, double t, double dt,
                OnEvaluation&& on_evaluation) {
-  eval.between_steps(P, f, t);
+  eval.between_steps(P, f, t, 0.5 * dt);  // the first kick's rates act for half the step
   integrator.step(P, f, dt, [&](Stage stage, double elapsed) {
     on_evaluation(eval.evaluate(P, f,
                                 EvalContext{.stage = stage,
@@ -75,7 +75,7 @@ void step_once(Evaluator<D>& eval, Leapfrog<D>& integrator, Particles<D>& P, Der
 template <int D, class OnEvaluation>
 std::uint64_t step_once(Evaluator<D>& eval, IndividualSteps<D>& integrator, Particles<D>& P, Derivatives<D>& f,
                         double t, double dt, OnEvaluation&& on_evaluation) {
-  eval.between_steps(P, f, t);
+  eval.between_steps(P, f, t, 0.0);  // no mass trades: the parser refuses multimass here
   bool ok = true;
   return integrator.step(
       P, f, t, dt,

@@ -197,18 +197,19 @@ TEST_P(PlanarBaseCase, TwoDimensionalRunAgreesWithTheOneDimensional) {
 // trades leaked mass out of the run's balance. The bound is the round-off bound of the tests
 // above; the balances before, in "Mass in the foam runs":
 // docs/validation.md, "Obstacles: geometry tool, mirror-image surfaces, skew-gradient walls (cases/trap/)".
+// With the leapfrog, a particle that leaves between steps also takes its half of its pairs'
+// last mass trades with it, while its partners' halves come in their next first kick; the
+// open faces book that half with the mass that left (docs/decisions.md, "The leapfrog as the
+// default, the paper's predictor-corrector one key away"). Without it the leapfrog's balance
+// was 3.1e-8 on the 1D polystyrene barrier and -8.8e-6 on the 2D aqueous barrier (gas flows
+// back out through the inflow face after 0.8 ms), so the round-off bound fires there.
 TEST_P(OpenBoundary, MultimassTradesNoMassWithTheInflowBuffer) {
-  const auto s = run_case("cases/planar/polystyrene_foam_barrier_1d.toml", {"resolution.spacing=1.2e-2"});
-  ASSERT_EQ(s["status"], "completed");
-  // The leapfrog's bound is ten times its measured 3.1e-8: a particle that leaves between
-  // steps takes its half of a pair's last mass trade with it, while its partner's half comes
-  // in the next first kick (docs/decisions.md, "The leapfrog as the default, the
-  // paper's predictor-corrector one key away"). With the paper's prescribed buffer it was
-  // 1.5e-10: that buffer held the outflow back, so the gas that left traded little; through
-  // the Riemann face the outflow leaves at its own speed, trading as it goes.
-  const double bound = GetParam() == "leapfrog" ? 3e-7 : 1e-12;
-  RecordProperty("mass_balance_relative", std::to_string(s["open_boundaries"]["mass_balance_relative"].get<double>()));
-  EXPECT_LT(std::abs(s["open_boundaries"]["mass_balance_relative"].get<double>()), bound);
+  for (const char* scene : {"cases/planar/polystyrene_foam_barrier_1d.toml", "cases/planar/aqueous_foam_barrier.toml"}) {
+    const auto s = run_case(scene, {"resolution.spacing=1.2e-2", "output.interval=0"});
+    ASSERT_EQ(s["status"], "completed") << scene;
+    ASSERT_GT(s["open_boundaries"]["absorbed_at_inflow"].get<long>(), 100) << scene;  // gas did leave
+    EXPECT_LT(std::abs(s["open_boundaries"]["mass_balance_relative"].get<double>()), 1e-12) << scene;
+  }
 }
 
 // A uniform stream flows out through the inflow face, whose outside state is the same: the
