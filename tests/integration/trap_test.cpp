@@ -53,7 +53,7 @@ TEST(FlatWallPolygon, ReflectsTheMach9ShockExactlyAsTheMirrorWall) {
 
 // The same reflection with the slab's surface made by the wall lattice (dx 8e-3, 0.3 ms).
 // As fixed ghosts (each taking the fluid at its mirror point) it matches the mirror surface:
-// reflected pressure +0.32 % (mirror +0.15 %), the reflected shock 1.02 spacings behind the
+// reflected pressure +0.32 % (mirror +0.15 %), the reflected shock 1.02 spacings ahead of the
 // exact one (mirror 1.08), L1(rho) 0.274 (mirror 0.259). With the paper's skew-gradient state
 // the same checks fire: +9.7 %, 7.2 spacings, 1.63, since every layer carries one wall
 // particle's average over a support of fluid, which reflects the arriving stream's velocity
