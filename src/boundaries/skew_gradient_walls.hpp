@@ -142,6 +142,20 @@ class SkewGradientWalls final : public Boundary<D> {  // made for D = 2 only: ob
  private:
   static constexpr int nq = 5 + D;  // rho, n, p, u, c, v
   using Q = std::array<double, nq>;
+  // Particle k's state and h into its entry of the store (where inject() put it).
+  void write_state(Particles<D>& P, std::size_t k) const {
+    const std::size_t e = first_ + k;
+    const WallState<D>& s = state_[k];
+    for (int d = 0; d < D; ++d) P.v[d][e] = s.v[d];
+    P.n[e] = s.n;
+    P.rho[e] = s.rho;
+    P.m[e] = s.rho / s.n;
+    P.h[e] = h_[k];
+    P.p[e] = s.p;
+    P.c[e] = s.c;
+    P.u[e] = s.u;
+    P.material[e] = s.material;
+  }
   static Q pack(const WallState<D>& s) {
     Q q{s.rho, s.n, s.p, s.u, s.c};
     for (int d = 0; d < D; ++d) q[5 + d] = s.v[d];
@@ -230,20 +244,9 @@ void SkewGradientWalls<D>::inject(Particles<D>& P) {
   P.resize(first_ + N);
   for (std::size_t k = 0; k < N; ++k) {
     const std::size_t e = first_ + k;
-    const WallState<D>& s = state_[k];
-    for (int d = 0; d < D; ++d) {
-      P.x[d][e] = x_[d][k];
-      P.v[d][e] = s.v[d];
-    }
-    P.n[e] = s.n;
-    P.rho[e] = s.rho;
-    P.m[e] = s.rho / s.n;
-    P.h[e] = h_[k];
+    for (int d = 0; d < D; ++d) P.x[d][e] = x_[d][k];
+    write_state(P, k);
     P.omega[e] = 1.0;
-    P.p[e] = s.p;
-    P.c[e] = s.c;
-    P.u[e] = s.u;
-    P.material[e] = s.material;
     P.id[e] = -1 - static_cast<std::int64_t>(k);
     P.dndt[e] = 0.0;
     if (!P.alpha.empty()) P.alpha[e] = 0.0;
@@ -368,16 +371,7 @@ void SkewGradientWalls<D>::update(Particles<D>& P, const CellGrid<D>& grid, cons
     for (int d = 0; d < D; ++d) st.v[d] = q[5 + d];
     st.v = cfg_.no_slip ? Vec<D>(-st.v) : Vec<D>(st.v - (2.0 * st.v.dot(nk)) * nk);
     st.material = material_[s];
-    const std::size_t e = first_ + k;
-    for (int d = 0; d < D; ++d) P.v[d][e] = st.v[d];
-    P.n[e] = st.n;
-    P.rho[e] = st.rho;
-    P.m[e] = st.rho / st.n;
-    P.h[e] = cfg_.eta * geom_.spacing;
-    P.p[e] = st.p;
-    P.c[e] = st.c;
-    P.u[e] = st.u;
-    P.material[e] = st.material;
+    write_state(P, k);
   }
 }
 
@@ -398,16 +392,7 @@ void SkewGradientWalls<D>::update_ghosts(Particles<D>& P, const CellGrid<D>& gri
     st.v = cfg_.no_slip ? Vec<D>(-st.v) : Vec<D>(st.v - (2.0 * st.v.dot(nm)) * nm);
     state_[k] = st;
     h_[k] = std::min(std::max(h, geom_.spacing), h_cap);
-    const std::size_t e = first_ + k;
-    for (int d = 0; d < D; ++d) P.v[d][e] = st.v[d];
-    P.n[e] = st.n;
-    P.rho[e] = st.rho;
-    P.m[e] = st.rho / st.n;
-    P.h[e] = h_[k];
-    P.p[e] = st.p;
-    P.c[e] = st.c;
-    P.u[e] = st.u;
-    P.material[e] = st.material;
+    write_state(P, k);
   }
   dry_count_ = dry;
 }
