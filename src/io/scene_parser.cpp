@@ -536,6 +536,8 @@ struct Parser {
           std::optional<double> v = fallback ? std::optional(t.number_or(prm.key, *fallback, b)) : t.required_number(prm.key, b);
           if (!v) complete = false;
           m.parameters[prm.key] = v.value_or(std::numeric_limits<double>::quiet_NaN());
+          if (v && complete && prm.check)
+            if (auto why = prm.check(m.parameters)) t.issue(prm.key, *why);
         }
       } else {
         t.mark_all_known();
@@ -910,6 +912,9 @@ struct Parser {
       if (auto why = eos->inadmissible(r.density, u))
         t.issue("pressure", fmt::format("expected a pressure the {} material \"{}\" admits at density {:g} kg/m^3; "
                                         "{:g} Pa gives: {}", m.eos, m.name, r.density, r.pressure, *why));
+      else if (auto cut = m.parameters.find("p_min"); cut != m.parameters.end() && r.pressure < cut->second)
+        t.issue("pressure", fmt::format("expected a pressure at or above the {} material \"{}\"'s cutoff p_min = {:g} Pa "
+                                        "(it would start at p_min, not at {:g} Pa)", m.eos, m.name, cut->second, r.pressure));
     }
   }
 

@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "materials/ideal_gas.hpp"
 #include "materials/jwl.hpp"
 #include "materials/noble_abel.hpp"
@@ -24,12 +26,20 @@ EosDescriptor stiffened_gas() {
   return {"stiffened_gas",
           "stiffened gas, p = (gamma - 1) rho u - gamma p_inf (Eq. 18, p_inf is the paper's b)",
           {{"gamma", "-", std::nullopt, 1.0, inf, true, "ratio of specific heats"},
-           {"p_inf", "Pa", std::nullopt, 0.0, inf, false, "stiffening pressure (b of Eq. 18)"}},
+           {"p_inf", "Pa", std::nullopt, 0.0, inf, false, "stiffening pressure (b of Eq. 18)"},
+           {"p_min", "Pa", std::nullopt, -inf, inf, false,
+            "pressure cutoff: the material holds no more tension than -p_min (p = max(p_EOS, p_min)); default "
+            "-p_inf, the model's own limit, where a run stops",
+            [](const EosValues& q) { return -q.at("p_inf"); },
+            [](const EosValues& q) -> std::optional<std::string> {
+              if (q.at("p_min") >= -q.at("p_inf")) return std::nullopt;
+              return fmt::format("expected p_min >= -p_inf = {:g} Pa: below it the stiffened gas has no states", -q.at("p_inf"));
+            }}},
           {{"polystyrene", "polystyrene foam (Sugiyama et al.): gamma 1.8, p_inf 2.07e6 Pa; use density 35 kg/m^3",
             {{"gamma", 1.8}, {"p_inf", 2.07e6}}},
            {"water", "water (Saurel & Abgrall 1999): gamma 4.4, p_inf 6e8 Pa; use density 1000 kg/m^3",
             {{"gamma", 4.4}, {"p_inf", 6.0e8}}}},
-          [](const EosValues& q) { return std::make_unique<StiffenedGas>(q.at("gamma"), q.at("p_inf")); }};
+          [](const EosValues& q) { return std::make_unique<StiffenedGas>(q.at("gamma"), q.at("p_inf"), q.at("p_min")); }};
 }
 
 // Eqs. (19)-(22): the foam as a mixture of water and air by volume fraction.

@@ -28,6 +28,9 @@ struct EosParameter {
   // A default computed from the parameters listed before this one (e.g. the foam's gamma
   // from its liquid fraction, Eq. 22).
   std::function<double(const EosValues&)> derived = nullptr;
+  // What is wrong with this parameter's value given the ones before it (nothing: fine), for
+  // ranges that depend on another parameter.
+  std::function<std::optional<std::string>(const EosValues&)> check = nullptr;
 };
 
 struct EosPreset {

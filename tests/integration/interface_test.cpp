@@ -17,6 +17,7 @@
 #include <tuple>
 
 #include "support/scene_run.hpp"
+#include "support/stepper.hpp"
 
 namespace bsph {
 namespace {
@@ -118,6 +119,42 @@ TEST(RiemannInterfaces, LowerTheTubesErrorsAndTheWaterAirDrift) {
   EXPECT_GT(l1(wa_off, "density"), 2.37);
   EXPECT_LT(drift(wa), 1.3e-7);
   EXPECT_GT(drift(wa_off), 1.3e-7);
+}
+
+// The water-air tube's air side (density ratio 1000): the multimass trade (Eqs. 23-27) moves
+// water mass into the first air particles within microseconds (at 1e-3 m and 2 microseconds
+// the first has 214 times its mass; with the Riemann pressure 115 times, the second 18 times),
+// which then follow the air's equation of state at 3.5e7 and 5e6 Pa and fling the air ahead. Without the trade the air
+// shock at 0.2 ms is 0.0897 m ahead of the exact one, with it 0.110 m (the summary's shock
+// measure). Bounds: 10x the mass for the trade (and the masses unchanged without it), the
+// shock error without it + 10 % (0.0987 m), which the run with it breaks
+// (docs/validation.md, "The water-air tube's air side").
+TEST(WaterAirTube, TheMultimassTradeFlingsTheAirAhead) {
+  const std::string scene = test::read_text(test::source_path("cases/stability/water_air_tube.toml"));
+  const auto first_air_mass = [&](bool multimass) {
+    test::Stepper<1> run(scene, {"resolution.spacing=1e-3", std::string("multimass.enabled=") + (multimass ? "true" : "false")});
+    for (int k = 0; k < 10000 && run.time() < 2e-6; ++k) run.step(1);
+    const auto& P = run.P();
+    std::size_t first = P.n_real;
+    for (std::size_t i = 0; i < P.n_real; ++i)
+      if (P.material[i] == 1 && (first == P.n_real || P.x[0][i] < P.x[0][first])) first = i;
+    return P.m[first];
+  };
+  const double air_mass = 1.0 * 1e-3;  // rho dx
+  const double traded = first_air_mass(true), kept = first_air_mass(false);
+  RecordProperty("first_air_mass_ratio", std::to_string(traded / air_mass));
+  EXPECT_GT(traded, 10.0 * air_mass);
+  EXPECT_NEAR(kept, air_mass, 1e-12 * air_mass);
+  const auto shock_error = [](bool multimass) {
+    const auto s = run_case("cases/stability/water_air_tube.toml",
+                            {"resolution.spacing=1e-3", std::string("multimass.enabled=") + (multimass ? "true" : "false")});
+    EXPECT_EQ(s["status"], "completed");
+    return s["errors"]["metrics"]["right_shock_x_error"].get<double>();
+  };
+  const double without = shock_error(false), with = shock_error(true);
+  RecordProperty("air_shock_error_without_trade_m", std::to_string(without));
+  EXPECT_LT(std::abs(without), 0.0987);
+  EXPECT_GT(with, 0.0987);
 }
 
 // The scene as shipped is seed 1 of bench/interface_convergence.sh. Bounds: the corrected

@@ -126,6 +126,19 @@ TEST(SceneValidation, NegativeDensityAndPressure) {
   EXPECT_NE(p.find("region[0].pressure: expected a pressure the ideal_gas material \"air\" admits"), std::string::npos) << p;
 }
 
+// A stiffened gas's pressure cutoff lies at or above -p_inf, and a region starts at or above it.
+TEST(SceneValidation, StiffenedGasCutoffIsAboveMinusPInfAndBelowTheRegionsPressure) {
+  const std::string sg = with("eos = \"ideal_gas\"\ngamma = 1.4", "eos = \"stiffened_gas\"\npreset = \"polystyrene\"");
+  EXPECT_NO_THROW(parse_scene_text(sg, "t.toml", {"region[0].pressure=1e5", "material[0].p_min=0"}));
+  const auto below = issues_of(sg, {"material[0].p_min=-3e6"});
+  EXPECT_NE(below.find("material[0].p_min: expected p_min >= -p_inf = -2.07e+06 Pa"), std::string::npos) << below;
+  const auto start = issues_of(sg, {"region[0].pressure=1e5", "material[0].p_min=2e5"});
+  EXPECT_NE(start.find("region[0].pressure: expected a pressure at or above the stiffened_gas material \"air\"'s "
+                       "cutoff p_min = 200000 Pa"),
+            std::string::npos)
+      << start;
+}
+
 // An explosive region (`detonation`) takes its state from its JWL material and must be lit
 // faster than its products' own detonation.
 TEST(SceneValidation, ExplosiveRegionsTakeTheirStateFromAJwlMaterial) {
@@ -309,7 +322,9 @@ TEST(SceneValidation, ConductivityLawsAndTheirKeys) {
   const auto warned = [&](std::vector<std::string> overrides, const std::string& text) {
     const auto w = parse_scene_file(sedov, overrides).warnings;
     EXPECT_EQ(w.size(), 1u) << overrides.back();
-    if (!w.empty()) EXPECT_NE(w[0].find(text), std::string::npos) << w[0];
+    if (!w.empty()) {
+      EXPECT_NE(w[0].find(text), std::string::npos) << w[0];
+    }
   };
   warned({"conductivity.switch=sphenix", "conductivity.decay=0.3"}, "conductivity.decay is not used with switch = \"sphenix\"");
   warned({"conductivity.switch=laplacian", "conductivity.eps_kappa=2"}, "conductivity.eps_kappa is only used with switch = \"gradient_rate\"");

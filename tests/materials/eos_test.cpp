@@ -10,6 +10,7 @@
 #include "materials/eos_registry.hpp"
 #include "materials/jwl.hpp"
 #include "materials/noble_abel.hpp"
+#include "materials/stiffened_gas.hpp"
 
 namespace bsph {
 namespace {
@@ -126,6 +127,42 @@ TEST(Eos, FarStatesAreFiniteOrClearlyInadmissible) {
   const auto neg = poly->inadmissible(35.0, poly->internal_energy(35.0, -3e6));
   ASSERT_TRUE(neg.has_value());
   EXPECT_NE(neg->find("p_inf"), std::string::npos) << *neg;
+}
+
+// The pressure cutoff (materials/stiffened_gas.hpp): a foam expanded past -p_inf is held at
+// p_min with a real sound speed, where without it the state is refused; above p_min nothing
+// changes.
+TEST(StiffenedGas, PressureCutoffHoldsTheExpandedFoamAtPMin) {
+  const StiffenedGas plain(1.8, 2.07e6), cut(1.8, 2.07e6, 0.0);
+  const double u0 = plain.internal_energy(35.0, 1e5);
+  // The state that stopped cases/trap/polystyrene_foam_trap.toml at 4e-3 m without a cutoff
+  // (rho u 2.06e6 Pa, p_inf 2.07e6): the exact isentrope only approaches -p_inf, the
+  // scheme's entropy errors take the particle below it.
+  const double rho = 1.75852, u = 1.17419e6;
+  const auto why = plain.inadmissible(rho, u);
+  ASSERT_TRUE(why.has_value());  // the case where the run stops without a cutoff
+  EXPECT_NE(why->find("p_inf"), std::string::npos) << *why;
+  EXPECT_FALSE(cut.inadmissible(rho, u).has_value());
+  const auto ps = cut.evaluate(rho, u);
+  EXPECT_EQ(ps.p, 0.0);
+  EXPECT_DOUBLE_EQ(ps.c, std::sqrt(1.8 * 2.07e6 / rho));
+  // Above the cutoff the cut and the plain model are one: at rest, and expanded by 1.4 %
+  // (2.6 % takes the foam to zero pressure).
+  for (double r : {35.0, 34.5}) {
+    const double ur = isentrope_u(plain, 35.0, u0, r, 2000);
+    ASSERT_GT(plain.evaluate(r, ur).p, 0.0);
+    EXPECT_EQ(cut.evaluate(r, ur).p, plain.evaluate(r, ur).p);
+    EXPECT_EQ(cut.evaluate(r, ur).c, plain.evaluate(r, ur).c);
+  }
+  // The registry's default is the model's own limit, -p_inf, and refuses a cutoff below it.
+  const auto* sg = find_eos("stiffened_gas");
+  const EosParameter& p_min = sg->parameters[2];
+  ASSERT_EQ(p_min.key, "p_min");
+  EXPECT_EQ(p_min.derived(EosValues{{"gamma", 1.8}, {"p_inf", 2.07e6}}), -2.07e6);
+  EXPECT_FALSE(p_min.check(EosValues{{"gamma", 1.8}, {"p_inf", 2.07e6}, {"p_min", -2.07e6}}).has_value());
+  const auto below = p_min.check(EosValues{{"gamma", 1.8}, {"p_inf", 2.07e6}, {"p_min", -3e6}});
+  ASSERT_TRUE(below.has_value());
+  EXPECT_NE(below->find("p_min >= -p_inf"), std::string::npos) << *below;
 }
 
 TEST(Eos, PresetsReproduceThePapersNumbers) {
