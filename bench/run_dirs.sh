@@ -31,7 +31,7 @@ same_files() {
     if [ "$f" = ./summary.json ]; then
       /usr/bin/python3 - "$da/$f" "$db/$f" <<'PY' || bad="$bad summary.json"
 import json, sys
-drop = {"wall_s", "cpu_s", "particle_updates_per_s", "peak_memory_mib", "restarted_from"}
+drop = {"wall_s", "cpu_s", "particle_updates_per_s", "peak_memory_mib", "restarted_from", "provenance"}
 def clean(d):
     if isinstance(d, dict): return {k: clean(v) for k, v in d.items() if k not in drop}
     if isinstance(d, list): return [clean(v) for v in d]

@@ -56,6 +56,7 @@ add_library(blastsph_io STATIC
   io/diagnostics.cpp
   io/obstacle_loader.cpp
   io/progress_reporter.cpp
+  io/provenance.cpp
   io/reference_run.cpp
   io/run_directory.cpp
   io/scene_parser.cpp
@@ -66,7 +67,18 @@ add_library(blastsph_io STATIC
   io/study.cpp
   io/vtk_series_writer.cpp
   io/wall_file_reader.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp
 )
+# The commit the binary is built from, read at every build (io/build_info.hpp).
+find_package(Git QUIET)
+add_custom_target(blastsph_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp
+          -DVERSION=${PROJECT_VERSION} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}" -DGIT=${GIT_EXECUTABLE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp
+  COMMENT "Reading the source tree's commit"
+  VERBATIM)
 # The ParaView state every run writes (io/state_script.hpp) carries this template.
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/state_template.inc
@@ -75,6 +87,7 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/paraview/state_template.py ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding paraview/state_template.py")
 target_include_directories(blastsph_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(blastsph_io blastsph_build_info)
 target_link_libraries(blastsph_io
   PUBLIC blastsph_core blastsph_toml nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
   PRIVATE VTK::IOXML VTK::CommonDataModel VTK::CommonCore)

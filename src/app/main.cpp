@@ -14,7 +14,9 @@
 
 #include "app/malloc_tuning.hpp"
 #include "app/stop_signals.hpp"
+#include "io/build_info.hpp"
 #include "io/obstacle_loader.hpp"
+#include "io/provenance.hpp"
 #include "io/reference_run.hpp"
 #include "io/run_directory.hpp"
 #include "io/scene_parser.hpp"
@@ -61,7 +63,8 @@ void print_run_report(const nlohmann::json& s, const std::vector<std::string>& l
 
 int run_study_command(const std::string& scene_path, const std::vector<double>& resolutions,
                       const std::vector<std::string>& variant_texts, const std::vector<std::string>& overrides,
-                      const std::string& out_dir, int threads, int repeats, bool overwrite, bool quiet) {
+                      const std::string& out_dir, int threads, int repeats, bool overwrite, bool quiet,
+                      const std::string& command_line) {
   bsph::StudyOptions opt;
   opt.scene_path = scene_path;
   opt.resolutions = resolutions;
@@ -70,6 +73,7 @@ int run_study_command(const std::string& scene_path, const std::vector<double>& 
   opt.repeats = repeats;
   opt.overwrite = overwrite;
   opt.progress = !quiet;
+  opt.command_line = command_line;
   opt.plot_script = std::string(BLASTSPH_PARAVIEW_DIR) + "/study_plot.py";
   try {
     for (const auto& v : variant_texts) opt.variants.push_back(bsph::parse_variant(v));
@@ -77,10 +81,14 @@ int run_study_command(const std::string& scene_path, const std::vector<double>& 
     opt.out = out_dir.empty() ? std::filesystem::path("out") / ("study_" + name) : std::filesystem::path(out_dir);
     bsph::install_stop_signals();
     const auto result = bsph::run_study(opt);
-    fmt::print("{}", bsph::study_table(result));
-    fmt::print("study: {} runs; table {}; plot {}\n", result.rows.size(), (opt.out / "study.csv").string(),
-               result.plot_message);
-    if (!result.plotted) return 1;
+    if (!quiet) {
+      fmt::print("{}", bsph::study_table(result));
+      fmt::print("study: {} runs; table {}; plot {}\n", result.rows.size(), (opt.out / "study.csv").string(),
+                 result.plot_message);
+    }
+    // The runs and study.csv are what the study is for; a plot that fails is worth a warning.
+    if (!result.plotted) spdlog::warn("study: every run is in {}, but the plot failed: {}", (opt.out / "study.csv").string(),
+                                      result.plot_message);
     return result.all_completed ? 0 : exit_unstable;
   } catch (const bsph::SceneError& e) {
     print_scene_error(e);
@@ -103,14 +111,17 @@ int run_study_command(const std::string& scene_path, const std::vector<double>& 
   }
 }
 
-int run_reference_command(const bsph::Scene& scene, const std::string& out_dir, std::size_t cells, bool overwrite) {
+int run_reference_command(const bsph::Scene& scene, const std::string& out_dir, std::size_t cells, bool overwrite,
+                          bool quiet, const std::string& command_line) {
   bsph::ReferenceRunOptions opt;
+  opt.command_line = command_line;
   opt.out = out_dir.empty() ? std::filesystem::path("out") / (scene.info.name + "_reference") : std::filesystem::path(out_dir);
   opt.cells = cells;
   opt.overwrite = overwrite;
   try {
     std::vector<std::string> report;
     const auto s = bsph::run_reference(scene, opt, &report);
+    if (quiet) return 0;
     fmt::print("blastsph: {} reference done: {} cells of {:.4g} m, {} steps to t = {:.6g} s, wall {:.3g} s\n",
                scene.info.name, s["cells"].get<long>(), s["cell_width_m"].get<double>(), s["steps"].get<long>(),
                s["time_reached"].get<double>(), s["wall_s"].get<double>());
@@ -141,7 +152,13 @@ int main(int argc, char** argv) {
   CLI::App app{"blastsph: compressible SPH for blast waves, foams and shock traps.\n"
                "Exit codes: 0 done, 1 internal or I/O error, 2 bad input, 3 the run went unstable."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(BLASTSPH_VERSION));
+  const bsph::BuildInfo& build = bsph::build_info();
+  const std::string commit = build.commit == "unknown"
+                                 ? build.commit
+                                 : build.commit.substr(0, 12) + (build.commit.ends_with("-dirty") ? "-dirty" : "");
+  app.set_version_flag("--version",
+                       fmt::format("blastsph {} (commit {}, {}, {})", build.version, commit, build.build_type, build.compiler));
+  const std::string command_line = bsph::shell_command_line(argc, argv);
 
   std::string scene_path;
   std::vector<std::string> overrides;
@@ -170,7 +187,7 @@ int main(int argc, char** argv) {
   run->add_option("--threads,-j", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   run->add_flag("--overwrite", overwrite, "Replace the files of an earlier run in the output directory")
       ->excludes(restart_opt);
-  run->add_flag("--quiet,-q", quiet, "No progress display");
+  run->add_flag("--quiet,-q", quiet, "Quiet: no progress, no notes, no report; only warnings and errors (stderr)");
   std::string isa_text = "auto";
   run->add_option("--vector-isa", isa_text,
                   "Instruction set of the hot loops: auto (the CPU's widest), baseline, avx2 or avx512; "
@@ -196,7 +213,7 @@ int main(int argc, char** argv) {
   study->add_option("--repeats", repeats, "Runs per point; wall and CPU seconds are their medians (default 1)")
       ->check(CLI::PositiveNumber);
   study->add_flag("--overwrite", overwrite, "Replace the files of an earlier study in the output directory");
-  study->add_flag("--quiet,-q", quiet, "No progress display for the single runs");
+  study->add_flag("--quiet,-q", quiet, "Quiet: no progress, no notes, no table; only warnings and errors (stderr)");
 
   std::size_t reference_cells = 0;
   auto* reference = app.add_subcommand(
@@ -210,6 +227,7 @@ int main(int argc, char** argv) {
   reference->add_option("--set", overrides, "Override a scene value by its dotted key (as for run)")->take_all();
   reference->add_option("--out,-o", out_dir, "Output directory (default: out/<scene name>_reference)");
   reference->add_flag("--overwrite", overwrite, "Replace the files of an earlier run in the output directory");
+  reference->add_flag("--quiet,-q", quiet, "Quiet: no report; only warnings and errors (stderr)");
 
   auto* check = app.add_subcommand("check", "Validate a scene without running it");
   check->add_option("scene", scene_path, "Scene file (TOML)")->required();
@@ -222,8 +240,10 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : exit_bad_input;
   }
 
+  if (quiet) spdlog::set_level(spdlog::level::warn);
+
   if (study->parsed()) return run_study_command(scene_path, resolutions, variant_texts, overrides, out_dir, threads,
-                                                repeats, overwrite, quiet);
+                                                repeats, overwrite, quiet, command_line);
 
   if (run->parsed() && scene_path.empty() && restart_dir.empty()) {
     fmt::print(stderr, "blastsph: a scene file is required (or, for run, --restart DIR)\nRun with --help for more "
@@ -253,7 +273,7 @@ int main(int argc, char** argv) {
 
   for (const auto& w : scene.warnings) spdlog::warn("{}: warning: {}", scene_path, w);
 
-  if (reference->parsed()) return run_reference_command(scene, out_dir, reference_cells, overwrite);
+  if (reference->parsed()) return run_reference_command(scene, out_dir, reference_cells, overwrite, quiet, command_line);
 
   if (check->parsed()) {
     std::size_t particles = 0;
@@ -291,6 +311,7 @@ int main(int argc, char** argv) {
   bsph::RunOptions opt{out, threads, overwrite, !quiet};
   opt.restart = checkpoint ? &*checkpoint : nullptr;
   opt.force = force;
+  opt.command_line = command_line;
   try {
     if (!checkpoint) bsph::check_output_dir(out, overwrite);
   } catch (const bsph::OutputDirError& e) {
@@ -301,7 +322,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> report;
     bsph::install_stop_signals();
     const auto summary = bsph::run_scene(scene, opt, &report);
-    print_run_report(summary, report, out);
+    if (!quiet) print_run_report(summary, report, out);
   } catch (const bsph::SceneError& e) {  // the obstacles' geometry, checked before anything is written
     print_scene_error(e);
     return exit_bad_input;

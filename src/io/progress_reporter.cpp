@@ -2,7 +2,10 @@
 
 #include <string>
 
+#include <algorithm>
+
 #include <fmt/format.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 namespace bsph {
@@ -18,6 +21,23 @@ std::string clock_text(double s) {
 const char* limit_name(DtLimit l) { return dt_limit_names[static_cast<int>(l)]; }
 
 }  // namespace
+
+std::string progress_line(double fraction, const std::string& stats, int columns) {
+  const int room = std::max(columns - 1, 1);
+  const int fixed = 2 + 4 + 2;  // the brackets, "100%", two spaces
+  const int bar = std::clamp(room - fixed - static_cast<int>(stats.size()), 10, 24);
+  const int filled = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * bar);
+  std::string line = fmt::format("[{}{}] {:3.0f}%  {}", std::string(filled, '#'), std::string(bar - filled, '.'),
+                                 100.0 * std::clamp(fraction, 0.0, 1.0), stats);
+  if (static_cast<int>(line.size()) > room) line.resize(room);
+  return line;
+}
+
+int terminal_columns() {
+  winsize w{};
+  if (::ioctl(STDERR_FILENO, TIOCGWINSZ, &w) == 0 && w.ws_col > 0) return w.ws_col;
+  return 80;
+}
 
 template <int D>
 ProgressReporter<D>::ProgressReporter(double end_time, bool enabled, double log_interval_s)
@@ -43,14 +63,13 @@ void ProgressReporter<D>::draw(const StepInfo& info, bool final) {
   const double frac = end_ > 0.0 ? std::min(1.0, info.time / end_) : 1.0;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double eta = frac > 0.0 ? elapsed * (1.0 - frac) / frac : -1.0;
-  const std::string stats = fmt::format("t = {:.4e} / {:.4e} s  step {}  dt {:.3e} s ({})  elapsed {}  ETA {}",
-                                        info.time, end_, info.step, info.dt, limit_name(info.limit),
-                                        clock_text(elapsed), final ? "00:00" : clock_text(eta));
+  // Most telling first: a narrow terminal cuts the line at the right.
+  const std::string stats = fmt::format("t = {:.4e} / {:.4e} s  ETA {}  step {}  dt {:.3e} s ({})  elapsed {}",
+                                        info.time, end_, final ? "00:00" : clock_text(eta), info.step, info.dt,
+                                        limit_name(info.limit), clock_text(elapsed));
   if (tty_) {
-    constexpr int width = 24;
-    const int filled = static_cast<int>(frac * width);
-    fmt::print(stderr, "\r[{}{}] {:3.0f}%  {}\x1b[K", std::string(filled, '#'), std::string(width - filled, '.'),
-               100.0 * frac, stats);
+    // Read at every redraw: the user may resize the window during a run.
+    fmt::print(stderr, "\r{}\x1b[K", progress_line(frac, stats, terminal_columns()));
     if (final) fmt::print(stderr, "\n");
     drawn_ = true;
   } else {

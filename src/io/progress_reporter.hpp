@@ -1,13 +1,21 @@
 #pragma once
 // Progress of a run on stderr: a one-line bar redrawn in place on a terminal (simulated time,
-// step, dt and the binding limit, ETA), a plain log line every few seconds otherwise, so logs
-// of batch jobs stay readable.
+// step, dt and the binding limit, ETA), fitted to the terminal's width at every redraw, and a
+// plain log line every few seconds otherwise, so logs of batch jobs stay readable.
 #include <chrono>
 #include <cstdio>
+#include <string>
 
 #include "diagnostics/run_observer.hpp"
 
 namespace bsph {
+
+// The redrawn line, at most columns - 1 characters (the last column would wrap on some
+// terminals): the bar narrows from 24 to 10 cells, then the statistics are cut at the right.
+std::string progress_line(double fraction, const std::string& stats, int columns);
+
+// The width of the terminal on stderr (80 when it does not say).
+int terminal_columns();
 
 template <int D>
 class ProgressReporter final : public RunObserver<D> {

@@ -8,6 +8,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/gauge_series.hpp"
+#include "io/provenance.hpp"
 #include "io/run_directory.hpp"
 #include "io/scene_writer.hpp"
 #include "io/wall_load_series.hpp"
@@ -85,6 +86,7 @@ json run_reference(const Scene& scene, const ReferenceRunOptions& opt, std::vect
   const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
 
   json summary{{"blastsph_version", BLASTSPH_VERSION},
+               {"provenance", provenance(opt.command_line)},
                {"kind", "finite_volume_reference"},
                {"scheme", "MUSCL-Hancock on primitive variables, van Leer limiter, HLLC flux (Toro, Secs. 14.4, 10.4)"},
                {"scene", {{"name", scene.info.name}, {"source", scene.source}}},

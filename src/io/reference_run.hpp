@@ -25,6 +25,7 @@ struct ReferenceRunOptions {
   std::filesystem::path out;
   std::size_t cells = 0;  // 0: finite_volume_cells_per_spacing per particle spacing of the scene
   bool overwrite = false;
+  std::string command_line = "";  // for summary.json's provenance (io/provenance.hpp)
 };
 
 // Throws ReferenceUnsupported naming what the grid cannot reproduce, OutputDirError for an

@@ -17,6 +17,7 @@
 #include "io/diagnostics.hpp"
 #include "io/obstacle_loader.hpp"
 #include "io/progress_reporter.hpp"
+#include "io/provenance.hpp"
 #include "io/run_recorder.hpp"
 #include "io/scene_writer.hpp"
 #include "io/state_script.hpp"
@@ -168,6 +169,7 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
 
   json summary;
   summary["blastsph_version"] = BLASTSPH_VERSION;
+  summary["provenance"] = provenance(opt.command_line);
   summary["scene"] = {{"name", scene.info.name}, {"source", scene.source}, {"dimension", D}};
   summary["particles"] = initial_particles;
   summary["threads"] = omp_get_max_threads();

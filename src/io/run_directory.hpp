@@ -22,6 +22,7 @@ struct RunOptions {
   // it; `force`: even when another build wrote it or the scene changed.
   const Checkpoint* restart = nullptr;
   bool force = false;
+  std::string command_line = "";  // for summary.json's provenance (io/provenance.hpp)
 };
 
 // The directory cannot be used (exists as a file, holds an earlier run without --overwrite).

@@ -1,6 +1,7 @@
 #pragma once
 // Everything wrong with a scene, each as `where: key: what was expected`, where `where` is
-// file:line:column (or the --set argument that supplied the value).
+// file:line:column (or the --set argument that supplied the value); a file that cannot be
+// opened is `path: cannot open: reason`.
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,7 +12,7 @@ struct SceneIssue {
   std::string where;
   std::string key;
   std::string message;
-  std::string str() const { return where + ": " + key + ": " + message; }
+  std::string str() const { return where + ": " + (key.empty() ? "" : key + ": ") + message; }  // no key: the file itself
 };
 
 class SceneError : public std::runtime_error {

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -1190,13 +1192,15 @@ Scene parse_scene_text(std::string_view text, const std::string& source_name, co
 }
 
 Scene parse_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
+  // `path: cannot open: reason`, no line, column or key: the file itself.
+  const auto cannot_open = [&](const std::string& reason) {
+    throw SceneError({SceneIssue{path, "", "cannot open: " + reason}});
+  };
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) cannot_open("it is a directory");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const toml::source_region none{};  // no line or column: the file itself
-    IssueList issues(path);
-    issues.add(none, "(file)", "cannot be read (does it exist?)");
-    throw SceneError(issues.issues());
-  }
+  if (!in) cannot_open(errno != 0 ? std::strerror(errno) : "unknown reason");
   std::stringstream buf;
   buf << in.rdbuf();
   return parse_scene_text(buf.str(), path, overrides);

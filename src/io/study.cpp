@@ -95,7 +95,9 @@ StudyResult run_study(const StudyOptions& opt) {
     std::string status = "completed";
     for (int r = 0; r < opt.repeats; ++r) {
       try {
-        summary = run_scene(j.scene, {dir, opt.threads, true, opt.progress});
+        RunOptions run{dir, opt.threads, true, opt.progress};
+        run.command_line = opt.command_line;
+        summary = run_scene(j.scene, run);
       } catch (const UnstableRun& e) {
         status = "failed";
         spdlog::warn("study: variant {}, spacing {:g}: the run went unstable: {}", j.variant->name, j.dx,

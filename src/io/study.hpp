@@ -25,6 +25,7 @@ struct StudyOptions {
   bool overwrite = false;
   bool progress = true;
   std::string plot_script;  // paraview/study_plot.py
+  std::string command_line = "";  // the study's, in each run's provenance
 };
 
 // Parses "name:key=value,key=value" (commas inside [...] belong to the value).

@@ -64,7 +64,7 @@ TEST(Study, WritesTheTableAndThePlot) {
   test::TempDir dir("study");
   const auto out = dir / "study";
   const auto r = run("study " + test::source_path("cases/sod_1d.toml") + " --resolutions 0.02,0.01 --out " +
-                     out.string() + " --quiet --variant cubic:kernel.type=cubic_spline,kernel.eta=1.2"
+                     out.string() + " --variant cubic:kernel.type=cubic_spline,kernel.eta=1.2"
                      " --variant wendland:kernel.type=wendland_c6");
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string csv = slurp(out / "study.csv");

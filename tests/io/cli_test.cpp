@@ -8,6 +8,7 @@
 #include <regex>
 #include <string>
 
+#include "io/progress_reporter.hpp"
 #include "sph/vector_isa.hpp"
 #include "support/command.hpp"
 #include "support/run_files.hpp"
@@ -100,7 +101,7 @@ TEST(Cli, AbsurdSpacingExitsWithTwoBeforeAllocating) {
   EXPECT_FALSE(std::filesystem::exists(out));
   const auto missing = run("check " + (dir / "missing.toml").string());
   EXPECT_EQ(missing.code, 2);
-  EXPECT_NE(missing.output.find("missing.toml: (file): cannot be read"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("missing.toml: cannot open: No such file or directory\n"), std::string::npos) << missing.output;
 }
 
 using test::first_broken_file;
@@ -277,7 +278,7 @@ TEST(Cli, ARunStoppedByASignalContinuesBitForBit) {
                         " & pid=$!; sleep 1.5; kill -TERM $pid; wait $pid; echo exit=$?'")
           .output;
   ASSERT_NE(stopped.find("exit=143"), std::string::npos) << stopped;
-  const auto again = run("run -q --restart " + out.string());
+  const auto again = run("run --restart " + out.string());
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_NE(again.output.find("continuing from " + (out / "checkpoint" / "state.bin").string()), std::string::npos)
       << again.output;
@@ -287,6 +288,70 @@ TEST(Cli, ARunStoppedByASignalContinuesBitForBit) {
   EXPECT_EQ(changed.code, 2) << changed.output;
   EXPECT_NE(changed.output.find("the scene differs"), std::string::npos) << changed.output;
   EXPECT_NE(changed.output.find("cfl = 0.2"), std::string::npos) << changed.output;
+}
+
+// --version and summary.json name the commit the binary was built from: the checkout's HEAD
+// at build time (this test runs right after the build, so it is HEAD now), or "unknown"
+// outside a git checkout; the summary also says when, where and by which command line.
+TEST(Cli, VersionAndProvenanceNameTheBuildAndTheRun) {
+  const auto head = test::run_command("git -C " + test::source_path("") + " rev-parse HEAD");
+  const std::string expected = head.code == 0 ? head.output.substr(0, 40) : "unknown";
+  const auto v = run("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_EQ(v.output.rfind("blastsph " + std::string(BLASTSPH_VERSION) + " (commit " + expected.substr(0, 12), 0), 0u)
+      << v.output << " against " << expected;
+  test::TempDir dir("cli");
+  const auto out = dir / "run";
+  const auto r = run("run -q " + test::source_path("cases/sod_1d.toml") + " --out " + out.string() +
+                     " --set scene.end_time=0.01 --set 'scene.description=\"it'\\''s\"'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto s = nlohmann::json::parse(test::read_text((out / "summary.json").string()));
+  const auto& p = s["provenance"];
+  std::string commit = p["commit"].get<std::string>();
+  if (commit.ends_with("-dirty")) commit.resize(commit.size() - 6);
+  EXPECT_EQ(commit, expected);
+  EXPECT_EQ(p["version"], BLASTSPH_VERSION);
+  EXPECT_FALSE(p["build_type"].get<std::string>().empty());
+  EXPECT_FALSE(p["compiler"].get<std::string>().empty());
+  EXPECT_FALSE(p["host"].get<std::string>().empty());
+  EXPECT_TRUE(std::regex_match(p["date_utc"].get<std::string>(), std::regex(R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ)")))
+      << p["date_utc"];
+  // The command line pastes back: the quoted override comes back as the shell took it.
+  const std::string line = p["command_line"].get<std::string>();
+  EXPECT_NE(line.find(" run -q " + test::source_path("cases/sod_1d.toml")), std::string::npos) << line;
+  EXPECT_NE(line.find("'scene.description=\"it'\\''s\"'"), std::string::npos) << line;
+}
+
+// On an 80-column terminal the progress bar is redrawn in place: every redraw starts with a
+// carriage return and is at most 79 columns wide, and all of them share one line. Without the
+// fit the line was 124 columns, and the terminal wrapped each redraw onto new lines.
+TEST(Cli, ProgressBarFitsAnEightyColumnTerminal) {
+  EXPECT_LE(progress_line(0.5, std::string(200, 'x'), 80).size(), 79u);
+  EXPECT_GT(progress_line(0.5, std::string(200, 'x'), 200).size(), 79u);  // the case the fit prevents
+  EXPECT_EQ(progress_line(1.0, "t", 80), "[########################] 100%  t");
+  test::TempDir dir("cli");
+  const auto r = test::run_in_terminal(std::string(BLASTSPH_BINARY) + " run " + test::source_path("cases/sod_2d.toml") +
+                                           " --out " + (dir / "run").string() + " --set output.interval=0",
+                                       80);
+  ASSERT_EQ(r.code, 0) << r.output;
+  // The progress line: from the first redraw to the newline that ends it.
+  const auto from = r.output.find("\r[");
+  ASSERT_NE(from, std::string::npos) << r.output;
+  const auto to = r.output.find("\r\n", from + 1);
+  ASSERT_NE(to, std::string::npos);
+  const std::string progress = r.output.substr(from, to - from);
+  EXPECT_EQ(progress.find('\n'), std::string::npos);
+  int redraws = 0;
+  for (std::size_t at = 0; (at = progress.find('\r', at)) != std::string::npos; ++at) {
+    auto end = progress.find('\r', at + 1);
+    std::string one = progress.substr(at + 1, end == std::string::npos ? std::string::npos : end - at - 1);
+    if (const auto k = one.find("\x1b[K"); k != std::string::npos) one.erase(k);
+    EXPECT_LE(one.size(), 79u) << one;
+    EXPECT_EQ(one.rfind("[", 0), 0u) << one;
+    ++redraws;
+  }
+  EXPECT_GE(redraws, 2) << progress;
+  RecordProperty("redraws", redraws);
 }
 
 // An instruction set that is not one of the names is bad input, and so is one this CPU lacks
@@ -311,10 +376,20 @@ TEST(Cli, RunWritesItsDirectoryAndRefusesToOverwriteIt) {
   test::TempDir dir("cli");
   const auto out = dir / "sod";
   const std::string args = "run " + test::source_path("cases/sod_1d.toml") + " --out " + out.string() +
-                           " --quiet --set resolution.spacing=0.01";
+                           " --set resolution.spacing=0.01";
   const auto r = run(args);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("L1 errors"), std::string::npos) << r.output;
+  // Quiet means quiet: the same run with -q prints nothing, and -q keeps warnings.
+  const auto q = run("run -q " + test::source_path("cases/sod_1d.toml") + " --out " + (dir / "quiet").string() +
+                     " --set resolution.spacing=0.01");
+  EXPECT_EQ(q.code, 0);
+  EXPECT_EQ(q.output, "");
+  const auto warned = run("run -q " + test::source_path("cases/stability/sedov_2d.toml") + " --out " +
+                          (dir / "warned").string() + " --set scene.end_time=1e-4 --set conductivity.switch=sphenix " +
+                          "--set conductivity.decay=0.3");
+  EXPECT_EQ(warned.code, 0) << warned.output;
+  EXPECT_NE(warned.output.find("warning: conductivity.decay is not used"), std::string::npos) << warned.output;
   EXPECT_NE(r.output.find((out / "particles.pvd").string()), std::string::npos) << r.output;
   for (const char* f : {"particles.pvd", "particles_00000.vtp", "summary.json", "scene.resolved.toml", "reference.csv"})
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;

@@ -486,7 +486,13 @@ TEST(SceneValidation, AMissingFileNamesNoLineOrColumn) {
     parse_scene_file("/nonexistent/scene.toml", {});
     ADD_FAILURE() << "accepted";
   } catch (const SceneError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/scene.toml: (file): cannot be read", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/scene.toml: cannot open: No such file or directory\n");
+  }
+  try {
+    parse_scene_file(test::source_path("cases"), {});
+    ADD_FAILURE() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()), test::source_path("cases") + ": cannot open: it is a directory\n");
   }
 }
 

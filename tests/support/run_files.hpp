@@ -60,7 +60,7 @@ inline std::string run_differences(const std::filesystem::path& a, const std::fi
   for (const auto& f : fa) {
     if (f == "summary.json") {
       auto clean = [](nlohmann::json j) {
-        for (const char* k : {"wall_s", "cpu_s", "particle_updates_per_s", "peak_memory_mib", "restarted_from"}) j.erase(k);
+        for (const char* k : {"wall_s", "cpu_s", "particle_updates_per_s", "peak_memory_mib", "restarted_from", "provenance"}) j.erase(k);
         return j;
       };
       const auto ja = clean(nlohmann::json::parse(read_text((a / f).string())));
