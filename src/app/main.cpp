@@ -14,7 +14,6 @@
 
 #include "app/malloc_tuning.hpp"
 #include "app/stop_signals.hpp"
-#include "io/build_info.hpp"
 #include "io/obstacle_loader.hpp"
 #include "io/provenance.hpp"
 #include "io/reference_run.hpp"
@@ -152,12 +151,7 @@ int main(int argc, char** argv) {
   CLI::App app{"blastsph: compressible SPH for blast waves, foams and shock traps.\n"
                "Exit codes: 0 done, 1 internal or I/O error, 2 bad input, 3 the run went unstable."};
   app.require_subcommand(1);
-  const bsph::BuildInfo& build = bsph::build_info();
-  const std::string commit = build.commit == "unknown"
-                                 ? build.commit
-                                 : build.commit.substr(0, 12) + (build.commit.ends_with("-dirty") ? "-dirty" : "");
-  app.set_version_flag("--version",
-                       fmt::format("blastsph {} (commit {}, {}, {})", build.version, commit, build.build_type, build.compiler));
+  app.set_version_flag("--version", bsph::version_line());
   const std::string command_line = bsph::shell_command_line(argc, argv);
 
   std::string scene_path;

@@ -123,10 +123,13 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
   for (const auto& note : sim->notes) spdlog::info("{}", note);
 
   // The diagnostics the scene asks for (io/diagnostics.cpp), then the run's own observers.
+  SnapshotLabel label{scene.info.name, {}, scene.spacing, version_line()};
+  for (const auto& m : scene.materials) label.materials.push_back(m.name);
   VtkSeriesWriter<D> writer(opt.out, scene.output.fields,
                             {{"alpha", scene.viscosity.alpha},
                              {"kappa", scene.conductivity.kappa},
-                             {"burn_fraction", 1.0}});
+                             {"burn_fraction", 1.0}},
+                            std::move(label));
   ProgressReporter<D> progress(scene.info.end_time, opt.progress);
   RunRecorder<D> recorder;
   const auto diagnostics = make_diagnostics<D>({scene, *sim, obstacles});
@@ -240,7 +243,7 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
     if (failure->fault.index < P.n_real) flags[failure->fault.index] = 1;
     for (std::size_t k : failure->fault.others)
       if (k < P.n_real) flags[k] = 1;
-    writer.write_vtp(P, info.time, opt.out / "failure.vtp", &flags);
+    writer.write_vtp(P, info, opt.out / "failure.vtp", &flags);
     summary["failure"] = {{"message", message},
                           {"quantity", failure->fault.quantity},
                           {"particle_id", failure->fault.index < P.n_real ? json(P.id[failure->fault.index]) : json(nullptr)},

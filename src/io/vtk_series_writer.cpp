@@ -33,15 +33,15 @@ namespace bsph {
 
 template <int D>
 VtkSeriesWriter<D>::VtkSeriesWriter(std::filesystem::path dir, std::vector<std::string> fields,
-                                    std::map<std::string, double> constants)
-    : dir_(std::move(dir)), fields_(std::move(fields)), constants_(std::move(constants)) {}
+                                    std::map<std::string, double> constants, SnapshotLabel label)
+    : dir_(std::move(dir)), fields_(std::move(fields)), constants_(std::move(constants)), label_(std::move(label)) {}
 
 template <int D>
 void VtkSeriesWriter<D>::on_snapshot(const Particles<D>& P, const StepInfo& info) {
   const std::string name = fmt::format("particles_{:05d}.vtp", entries_.size());
   // The open faces' buffer particles of the last evaluation follow the reals in P.
   const std::size_t buffers = info.eval ? std::min(info.eval->buffers, P.size() - P.n_real) : 0;
-  write_vtp(P, info.time, dir_ / name, nullptr, buffers);
+  write_vtp(P, info, dir_ / name, nullptr, buffers);
   entries_.push_back({info.time, name});
   write_pvd();
 }
@@ -100,11 +100,38 @@ void add_uniform(vtkPointData* pd, const char* name, vtkIdType n, double value) 
   pd->AddArray(a);
 }
 
+void add_string(vtkFieldData* fd, const char* name, const std::vector<std::string>& values) {
+  vtkNew<vtkStringArray> a;
+  a->SetName(name);
+  for (const auto& v : values) a->InsertNextValue(v);
+  fd->AddArray(a);
+}
+
+void add_number(vtkFieldData* fd, const char* name, double value) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(1);
+  a->SetValue(0, value);
+  fd->AddArray(a);
+}
+
+// ParaView's Information panel lists these under "Data Arrays"; Python reads them as
+// GetFieldData().GetAbstractArray(name).
+void add_label(vtkFieldData* fd, const SnapshotLabel& label, const StepInfo& info) {
+  add_string(fd, "scene", {label.scene});
+  add_string(fd, "material_names", label.materials);  // entry k names material id k
+  add_number(fd, "spacing", label.spacing);
+  add_number(fd, "step", static_cast<double>(info.step));
+  add_number(fd, "dt", info.dt);
+  add_string(fd, "blastsph", {label.version});
+}
+
 }  // namespace
 
 template <int D>
-void VtkSeriesWriter<D>::write_vtp(const Particles<D>& P, double time, const std::filesystem::path& file,
+void VtkSeriesWriter<D>::write_vtp(const Particles<D>& P, const StepInfo& info, const std::filesystem::path& file,
                                    const std::vector<std::uint8_t>* flags, std::size_t buffers) const {
+  const double time = info.time;
   const auto n_real = static_cast<vtkIdType>(P.n_real);
   const auto n = static_cast<vtkIdType>(P.n_real + buffers);
   // Points and vector fields read the store's component arrays in place (the unused ones a
@@ -177,6 +204,7 @@ void VtkSeriesWriter<D>::write_vtp(const Particles<D>& P, double time, const std
   tv->SetValue(0, time);
   poly->GetFieldData()->AddArray(tv);
   poly->GetFieldData()->AddArray(units);
+  add_label(poly->GetFieldData(), label_, info);
 
   // Into memory, then to disk by write_file_atomic: VTK's own file path crashes (a double
   // free in vtkXMLUnstructuredDataWriter) or leaves a truncated file behind when the disk

@@ -4,7 +4,8 @@
 // PolyData writer in inline binary mode (zlib): appended mode is not readable by the
 // ParaView 5.11 of Debian 12 (docs/output.md). Both files are replaced atomically. The arrays
 // are the scene's output.fields (io/snapshot_fields.hpp), written from the particle store's
-// field list, and `kind`.
+// field list, and `kind`; the field data says what the snapshot is (SnapshotLabel, and the
+// step, its dt and the time), so that a lone .vtp can be read without its run directory.
 #include <filesystem>
 #include <map>
 #include <string>
@@ -14,12 +15,21 @@
 
 namespace bsph {
 
+// What every snapshot of a run carries as field data, besides its step, dt and time.
+struct SnapshotLabel {
+  std::string scene;                   // the scene's name
+  std::vector<std::string> materials;  // names by the `material` array's id
+  double spacing = 0.0;                // the scene's lattice spacing, m
+  std::string version;                 // "blastsph 0.x.y (commit ...)"
+};
+
 template <int D>
 class VtkSeriesWriter final : public RunObserver<D> {
  public:
   // `constants`: values of fields the scene holds constant instead of per particle
   // (alpha, kappa without a switch), written as uniform arrays.
-  VtkSeriesWriter(std::filesystem::path dir, std::vector<std::string> fields, std::map<std::string, double> constants = {});
+  VtkSeriesWriter(std::filesystem::path dir, std::vector<std::string> fields, std::map<std::string, double> constants = {},
+                  SnapshotLabel label = {});
   void on_snapshot(const Particles<D>& P, const StepInfo& info) override;
   void summarize(nlohmann::json& summary, std::vector<std::string>& report) const override;
   // The snapshots written so far (their files stay in the run directory).
@@ -37,7 +47,7 @@ class VtkSeriesWriter final : public RunObserver<D> {
 
   // Writes one snapshot file (also used for the flagged failure snapshot): the reals, then
   // the `buffers` entries that follow them in P (open faces' buffer particles, kind 2).
-  void write_vtp(const Particles<D>& P, double time, const std::filesystem::path& file,
+  void write_vtp(const Particles<D>& P, const StepInfo& info, const std::filesystem::path& file,
                  const std::vector<std::uint8_t>* flags = nullptr, std::size_t buffers = 0) const;
 
  private:
@@ -45,6 +55,7 @@ class VtkSeriesWriter final : public RunObserver<D> {
   std::filesystem::path dir_;
   std::vector<std::string> fields_;
   std::map<std::string, double> constants_;
+  SnapshotLabel label_;
   std::vector<Entry> entries_;
 };
 

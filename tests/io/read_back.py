@@ -39,6 +39,27 @@ if d0.GetNumberOfVerts() != npts:
     fail.append(f"{d0.GetNumberOfVerts()} vertex cells, expected one per particle")
 if d0.GetFieldData().GetArray("TimeValue") is None:
     fail.append("no TimeValue field array")
+# What the snapshot is, readable without its run directory: against the run's own summary
+# and resolved scene (each check names what a file without the label would lack).
+fd = d0.GetFieldData()
+def field(name):
+    a = fd.GetAbstractArray(name)
+    return None if a is None else [a.GetVariantValue(k).ToString() for k in range(a.GetNumberOfValues())]
+expect = {"scene": [summary["scene"]["name"]], "step": ["0"], "spacing": ["0.02"], "material_names": None, "dt": None,
+          "blastsph": None}
+for name, want in expect.items():
+    got = field(name)
+    if got is None:
+        fail.append(f"no field array {name}")
+    elif want is not None and got != want:
+        fail.append(f"field array {name} is {got}, expected {want}")
+label = field("blastsph")
+if label and not label[0].startswith("blastsph " + summary["provenance"]["version"] + " (commit " +
+                                     summary["provenance"]["commit"][:12]):
+    fail.append(f"field array blastsph is {label}, the summary's provenance {summary['provenance']}")
+names_of = field("material_names")
+if names_of is not None and names_of != ["gas"]:
+    fail.append(f"material_names {names_of}, expected the scene's one material ['gas']")
 
 if fail:
     print("\n".join(fail))
