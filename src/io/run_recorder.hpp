@@ -119,7 +119,14 @@ void RunRecorder<D>::summarize(nlohmann::json& summary, std::vector<std::string>
       {"note", "momentum drift is |P - P0| / sqrt(2 M E0); mirror walls exchange momentum with the fluid"}};
   // An open system (boundaries/open_buffers.hpp, which writes what crossed its faces): the
   // fluid's mass changes only by what crossed them, so this balance is its conservation check.
+  // Its energy and momentum change by what the faces carry and by the work the buffers do,
+  // which nothing here adds up: a drift of them would measure the blast, not the scheme, so
+  // none is given.
   if (summary.contains("open_boundaries")) {
+    auto& c = summary["conservation"];
+    for (const char* k : {"momentum", "energy"}) c[k].erase("relative_drift");
+    c["note"] = "an open domain: momentum and energy cross its faces and the buffers work on the fluid, so their "
+                "change is no drift (no relative_drift given); the mass balance is in open_boundaries";
     auto& o = summary["open_boundaries"];
     const double balance =
         (final.mass - initial.mass - (o["mass_in"].get<double>() - o["mass_out"].get<double>())) / initial.mass;

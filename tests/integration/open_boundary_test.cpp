@@ -283,6 +283,11 @@ TEST(PlanarBaseCase, DomainHoldsTheFiniteVolumeReferenceMassAndEnergy) {
     EXPECT_EQ(s["status"], "completed");
     const auto& c = s["conservation"];
     const auto& r = ref["conservation"];
+    // An open domain gives no energy or momentum drift (the faces carry both; a closed
+    // tube's drift is in every Sod test), and its mass balance instead.
+    EXPECT_FALSE(c["energy"].contains("relative_drift")) << c;
+    EXPECT_FALSE(c["momentum"].contains("relative_drift")) << c;
+    EXPECT_LT(std::abs(s["open_boundaries"]["mass_balance_relative"].get<double>()), 1e-12);
     const double dm = c["mass"]["final"].get<double>() / r["mass"]["final"].get<double>() - 1.0;
     const double de = c["energy"]["final"].get<double>() / r["energy"]["final"].get<double>() - 1.0;
     RecordProperty(face + "_mass_error", std::to_string(dm));
