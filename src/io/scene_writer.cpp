@@ -1,5 +1,8 @@
 #include "io/scene_writer.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -28,6 +31,56 @@ const char* face_name(FaceKind k) {
 
 toml::table state(const RiemannStateSpec& st) {
   return toml::table{{"density", st.density}, {"velocity", st.velocity}, {"pressure", st.pressure}};
+}
+
+// toml++ prints every float with 17 significant digits (0.05 as 0.050000000000000003). Outside
+// strings and comments, each float literal is rewritten as the shortest decimal that parses
+// back to the same double (std::to_chars), keeping a '.' or an exponent so it stays a float.
+std::string shortest_floats(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  std::size_t i = 0;
+  const auto is_num = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-' || c == '_'; };
+  while (i < text.size()) {
+    const char c = text[i];
+    if (c == '#') {  // a comment: to the end of the line
+      const std::size_t e = text.find('\n', i);
+      const std::size_t end = e == std::string::npos ? text.size() : e;
+      out.append(text, i, end - i);
+      i = end;
+    } else if (c == '"' || c == '\'') {  // a string, basic (escapes) or literal, single- or multi-line
+      const bool triple = text.compare(i, 3, std::string(3, c)) == 0;
+      const std::string close = triple ? std::string(3, c) : std::string(1, c);
+      std::size_t j = i + close.size();
+      while (j < text.size() && text.compare(j, close.size(), close) != 0) j += (c == '"' && text[j] == '\\') ? 2 : 1;
+      const std::size_t end = std::min(text.size(), j + close.size());
+      out.append(text, i, end - i);
+      i = end;
+    } else if ((std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+') &&
+               (i == 0 || !(std::isalnum(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '_' || text[i - 1] == '.'))) {
+      std::size_t j = i + 1;
+      while (j < text.size() && is_num(text[j])) ++j;
+      const std::string token = text.substr(i, j - i);
+      const bool is_float = token.find_first_of(".eE") != std::string::npos && token.find('_') == std::string::npos;
+      double v = 0.0;
+      const char* first = token.data() + (token[0] == '+' ? 1 : 0);
+      const auto [ptr, ec] = std::from_chars(first, token.data() + token.size(), v);
+      if (is_float && ec == std::errc() && ptr == token.data() + token.size()) {
+        char buf[64];
+        const auto r = std::to_chars(buf, buf + sizeof buf, v);
+        std::string shortest(buf, r.ptr);
+        if (shortest.find_first_of(".e") == std::string::npos) shortest += ".0";  // 1e+20 keeps its exponent
+        out += shortest;
+      } else {
+        out += token;
+      }
+      i = j;
+    } else {
+      out += c;
+      ++i;
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -265,7 +318,9 @@ std::string resolved_scene_toml(const Scene& s) {
   out << "# The scene as run by blastsph: every default filled in, every --set applied.\n"
       << "# Run it again with: blastsph run scene.resolved.toml --out DIR\n";
   if (!s.source.empty()) out << "# From: " << s.source << "\n";
-  out << toml::toml_formatter(root) << "\n";
+  std::ostringstream table;
+  table << toml::toml_formatter(root);
+  out << shortest_floats(table.str()) << "\n";
   return out.str();
 }
 

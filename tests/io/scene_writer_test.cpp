@@ -3,9 +3,14 @@
 // when the resolved scene is run again).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <regex>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "io/scene_parser.hpp"
 #include "io/scene_writer.hpp"
@@ -121,10 +126,43 @@ TEST(ResolvedScene, EveryShippedCaseParsesAgain) {
   for (const auto& e : std::filesystem::recursive_directory_iterator(test::source_path("cases"))) {
     if (e.path().extension() != ".toml" || e.path().string().ends_with(".geometry.toml")) continue;
     const Scene s = parse_scene_file(e.path().string(), {});
-    EXPECT_NO_THROW(parse_scene_text(resolved_scene_toml(s), e.path().string() + " (resolved)", {})) << e.path();
+    const std::string text = resolved_scene_toml(s);
+    EXPECT_NO_THROW(parse_scene_text(text, e.path().string() + " (resolved)", {})) << e.path();
+    // Numbers as short as round-tripping allows (no 0.050000000000000003): each float with n
+    // significant digits reads back exactly, and none with n - 1 digits would.
+    const std::regex number(R"((?:^|[\s\[,=])([-+]?\d+\.\d+(?:e[-+]?\d+)?|[-+]?\d+e[-+]?\d+)(?=[\s,\]]|$))");
+    for (std::sregex_iterator it(text.begin(), text.end(), number), end; it != end; ++it) {
+      const std::string t = (*it)[1];
+      const double v = std::stod(t);
+      std::string mantissa = t.substr(0, t.find('e'));
+      std::erase_if(mantissa, [](char c) { return !std::isdigit(static_cast<unsigned char>(c)); });
+      mantissa.erase(0, std::min(mantissa.find_first_not_of('0'), mantissa.size()));
+      while (mantissa.size() > 1 && mantissa.back() == '0') mantissa.pop_back();
+      const int n = static_cast<int>(mantissa.size());
+      if (n > 1) {
+        EXPECT_NE(std::stod(fmt::format("{:.{}e}", v, n - 2)), v) << t << " could be shorter, in " << e.path();
+      }
+    }
     ++resolved;
   }
   EXPECT_GE(resolved, 22);
+}
+
+// The shortest round trip keeps every double exactly, the awkward ones too, and leaves
+// strings and comments alone.
+TEST(ResolvedScene, NumbersAreTheShortestThatReadBackExactly) {
+  const double awkward[] = {0.05, 0.1 + 0.2, 1.0 / 3.0, 2.0e-6, 6.02214076e23, 100.0, 1e-300, 4.0e-3 * 3.0};
+  for (double v : awkward) {
+    const Scene s = parse_scene_text(glass_box, "g.toml", {"scene.end_time=" + fmt::format("{:.17g}", v)});
+    const std::string text = resolved_scene_toml(s);
+    EXPECT_EQ(parse_scene_text(text, "r.toml", {}).info.end_time, v) << fmt::format("{:.17g}", v) << "\n" << text;
+  }
+  const Scene s = parse_scene_text(glass_box, "g.toml", {"scene.description=\"0.050000000000000003 stays\"",
+                                                         "scene.end_time=0.05"});
+  const std::string text = resolved_scene_toml(s);
+  EXPECT_NE(text.find("end_time = 0.05\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("0.050000000000000003 stays"), std::string::npos) << text;
+  EXPECT_NE(text.find("interval = 0.0"), std::string::npos) << text;  // a float stays a float
 }
 
 }  // namespace
