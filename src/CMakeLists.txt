@@ -67,11 +67,10 @@ add_library(blastsph_io STATIC
   io/study.cpp
   io/vtk_series_writer.cpp
   io/wall_file_reader.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp
 )
 # The commit the binary is built from, read at every build (io/build_info.hpp).
 find_package(Git QUIET)
-add_custom_target(blastsph_build_info
+add_custom_target(blastsph_build_info_generate
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp
           -DVERSION=${PROJECT_VERSION} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
           "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}" -DGIT=${GIT_EXECUTABLE}
@@ -79,6 +78,10 @@ add_custom_target(blastsph_build_info
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp
   COMMENT "Reading the source tree's commit"
   VERBATIM)
+# Both programs print it (--version); the solver also writes it into every output.
+add_library(blastsph_build_info STATIC ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
+target_include_directories(blastsph_build_info PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(blastsph_build_info blastsph_build_info_generate)
 # The ParaView state every run writes (io/state_script.hpp) carries this template.
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/state_template.inc
@@ -87,9 +90,9 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/paraview/state_template.py ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding paraview/state_template.py")
 target_include_directories(blastsph_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-add_dependencies(blastsph_io blastsph_build_info)
+
 target_link_libraries(blastsph_io
-  PUBLIC blastsph_core blastsph_toml nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
+  PUBLIC blastsph_core blastsph_toml blastsph_build_info nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
   PRIVATE VTK::IOXML VTK::CommonDataModel VTK::CommonCore)
 target_compile_definitions(blastsph_io PUBLIC BLASTSPH_VERSION="${PROJECT_VERSION}"
                                               BLASTSPH_PARAVIEW_DIR="${PROJECT_SOURCE_DIR}/paraview")

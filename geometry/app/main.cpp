@@ -13,6 +13,7 @@
 
 #include "build_walls.hpp"
 #include "geometry_input.hpp"
+#include "io/build_info.hpp"
 #include "io/scene_error.hpp"
 #include "preview.hpp"
 #include "staged_output.hpp"
@@ -53,7 +54,8 @@ int main(int argc, char** argv) {
       "skew-gradient wall treatment. Writes DIR/walls.txt (read by the solver; docs/wall-file-format.md), "
       "DIR/walls.vtp and DIR/obstacles.vtp (ParaView). Input format and rules: docs/geometry.md.",
       "blastsph-geometry"};
-  std::string input, out_dir, preview, periodic;
+  std::string input, out_dir, preview;
+  bool periodic = false;
   std::optional<double> spacing;
   std::vector<double> domain;
   std::optional<int> layers;
@@ -62,19 +64,20 @@ int main(int argc, char** argv) {
   app.add_option("INPUT", input, "the geometry file (TOML: [lattice], [[polygon]], [[wedge_array]])")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--out", out_dir, "the output directory; created, must be empty or absent unless --overwrite")
+  app.set_version_flag("--version", bsph::version_line("blastsph-geometry"));
+  app.add_option("--out,-o", out_dir, "the output directory; created, must be empty or absent unless --overwrite")
       ->required();
   app.add_option("--spacing", spacing, "fluid lattice spacing dx [m]; overrides lattice.spacing");
   app.add_option("--domain", domain, "the fluid domain XLO YLO XHI YHI [m]; overrides lattice.domain_min/max")
       ->expected(4);
-  app.add_option("--periodic-y", periodic, "true|false: obstacles repeat with the domain height; overrides lattice.periodic_y")
-      ->check(CLI::IsMember({"true", "false"}));
+  auto* periodic_opt = app.add_flag("--periodic-y,!--no-periodic-y", periodic,
+                                    "obstacles repeat (or not) with the domain height; overrides lattice.periodic_y");
   app.add_option("--layers", layers, "particle layers below each surface (1..64); overrides lattice.layers");
   app.add_option("--max-particles", max_particles,
                  "the most lattice cells the domain may hold at the spacing (default 2e7); overrides lattice.max_particles");
   app.add_option("--preview", preview, "also draw obstacles, particles and normals to FILE (.png or .svg)");
   app.add_flag("--overwrite", overwrite, "replace walls.txt, walls.vtp, obstacles.vtp in a non-empty --out");
-  app.add_flag("--quiet", quiet, "print nothing on success");
+  app.add_flag("--quiet,-q", quiet, "Quiet: print nothing on success; only errors (stderr)");
   app.add_flag("--verbose", verbose, "also list reoriented polygons and merged obstacles");
   app.footer("Exit status: 0 written; 2 bad command line, input or geometry (nothing written); 1 other failures.");
   try {
@@ -106,7 +109,7 @@ int main(int argc, char** argv) {
   cli.layers = layers;
   cli.max_particles = max_particles;
   if (!domain.empty()) cli.domain = std::array<double, 4>{domain[0], domain[1], domain[2], domain[3]};
-  if (!periodic.empty()) cli.periodic_y = periodic == "true";
+  if (periodic_opt->count() > 0) cli.periodic_y = periodic;  // neither flag: the file's
 
   Lattice lat;
   WallSet walls;

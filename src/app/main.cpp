@@ -14,6 +14,7 @@
 
 #include "app/malloc_tuning.hpp"
 #include "app/stop_signals.hpp"
+#include "io/build_info.hpp"
 #include "io/obstacle_loader.hpp"
 #include "io/provenance.hpp"
 #include "io/reference_run.hpp"
@@ -149,9 +150,10 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(logger);
 
   CLI::App app{"blastsph: compressible SPH for blast waves, foams and shock traps.\n"
-               "Exit codes: 0 done, 1 internal or I/O error, 2 bad input, 3 the run went unstable."};
+               "Exit status: 0 done, 1 internal or I/O error, 2 bad input, 3 the run went unstable, 128 + N stopped by "
+               "signal N."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", bsph::version_line());
+  app.set_version_flag("--version", bsph::version_line("blastsph"));
   const std::string command_line = bsph::shell_command_line(argc, argv);
 
   std::string scene_path;

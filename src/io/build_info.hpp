@@ -16,4 +16,13 @@ struct BuildInfo {
 
 const BuildInfo& build_info();
 
+// "<program> 0.x.y (commit <12 hex digits>[-dirty], <build type>, <compiler>)", what --version
+// prints.
+inline std::string version_line(const std::string& program) {
+  const BuildInfo& b = build_info();
+  const std::string commit =
+      b.commit == "unknown" ? b.commit : b.commit.substr(0, 12) + (b.commit.ends_with("-dirty") ? "-dirty" : "");
+  return program + " " + b.version + " (commit " + commit + ", " + b.build_type + ", " + b.compiler + ")";
+}
+
 }  // namespace bsph

@@ -83,7 +83,7 @@ WallGeometry load_obstacles(const Scene& scene, const fs::path& dir) {
                                         "--spacing", fmt::format("{:.17g}", scene.spacing),
                                         "--domain", fmt::format("{:.17g}", lo[0]), fmt::format("{:.17g}", lo[1]),
                                         fmt::format("{:.17g}", hi[0]), fmt::format("{:.17g}", hi[1]),
-                                        "--periodic-y", periodic ? "true" : "false",
+                                        periodic ? "--periodic-y" : "--no-periodic-y",
                                         "--layers", std::to_string(o.layers),
                                         "--max-particles", fmt::format("{:.17g}", scene.max_particles)};
     const fs::path log = dir / "geometry.log";

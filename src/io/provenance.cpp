@@ -29,13 +29,6 @@ nlohmann::json provenance(const std::string& command_line) {
           {"command_line", command_line}};
 }
 
-std::string version_line() {
-  const BuildInfo& b = build_info();
-  const std::string commit =
-      b.commit == "unknown" ? b.commit : b.commit.substr(0, 12) + (b.commit.ends_with("-dirty") ? "-dirty" : "");
-  return fmt::format("blastsph {} (commit {}, {}, {})", b.version, commit, b.build_type, b.compiler);
-}
-
 std::string shell_command_line(int argc, const char* const* argv) {
   std::string line;
   for (int i = 0; i < argc; ++i) {

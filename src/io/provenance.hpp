@@ -11,10 +11,6 @@ namespace bsph {
 // {"version", "commit", "build_type", "compiler", "date_utc", "host", "command_line"}.
 nlohmann::json provenance(const std::string& command_line);
 
-// "blastsph 0.x.y (commit <12 hex digits>[-dirty], <build type>, <compiler>)", as --version
-// prints it.
-std::string version_line();
-
 // argv joined with spaces, each argument quoted for a POSIX shell where it needs it, so that
 // the line can be pasted back to run the same thing.
 std::string shell_command_line(int argc, const char* const* argv);

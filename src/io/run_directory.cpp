@@ -13,6 +13,7 @@
 #include <sys/resource.h>
 
 #include "io/atomic_file.hpp"
+#include "io/build_info.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/diagnostics.hpp"
 #include "io/obstacle_loader.hpp"
@@ -123,7 +124,7 @@ json run_d(const Scene& scene, const RunOptions& opt, const WallGeometry* obstac
   for (const auto& note : sim->notes) spdlog::info("{}", note);
 
   // The diagnostics the scene asks for (io/diagnostics.cpp), then the run's own observers.
-  SnapshotLabel label{scene.info.name, {}, scene.spacing, version_line()};
+  SnapshotLabel label{scene.info.name, {}, scene.spacing, version_line("blastsph")};
   for (const auto& m : scene.materials) label.materials.push_back(m.name);
   VtkSeriesWriter<D> writer(opt.out, scene.output.fields,
                             {{"alpha", scene.viscosity.alpha},

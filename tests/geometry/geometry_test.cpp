@@ -542,4 +542,16 @@ TEST(Cli, GoodRunWritesThreeFilesThatReadBack) {
   EXPECT_EQ(run(args, work).rc, 2);
   EXPECT_EQ(run(args + " --overwrite --quiet", work).rc, 0);
   EXPECT_EQ(read_walls(work / "out" / "walls.txt").layers, 4);
+  // The solver's conventions: -o, -q (nothing printed), --periodic-y as a flag with its
+  // negation (a value after it is refused), --version with the commit.
+  const CliRun q = run((work / "w.toml").string() + " -o " + (work / "out").string() + " --overwrite -q --periodic-y", work);
+  EXPECT_EQ(q.rc, 0) << q.err;
+  EXPECT_EQ(q.out + q.err, "");
+  EXPECT_EQ(run(args + " --overwrite -q --periodic-y true", work).rc, 2);
+  const CliRun off = run(args + " --overwrite -q --no-periodic-y", work);  // these rows then need a period
+  EXPECT_EQ(off.rc, 2);
+  EXPECT_NE(off.err.find("rows > 1 without periodic_y"), std::string::npos) << off.err;
+  const CliRun v = run("--version", work);
+  EXPECT_EQ(v.rc, 0);
+  EXPECT_EQ(v.out.rfind("blastsph-geometry " + std::string(BLASTSPH_VERSION_TEXT) + " (commit ", 0), 0u) << v.out;
 }
