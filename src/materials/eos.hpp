@@ -2,7 +2,6 @@
 // The equation-of-state interface every material implements (Sec. II B). The core asks for
 // pressure and sound speed from density and specific internal energy; scene set-up asks for
 // the internal energy that gives a prescribed (rho, p).
-#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,10 +26,6 @@ class Eos {
 
   // Why (rho, u) lies outside the model's range, or nothing when it is admissible.
   virtual std::optional<std::string> inadmissible(double rho, double u) const = 0;
-
-  // The density the model cannot reach (the Noble-Abel foam's liquid density 1/b), or
-  // infinity; the time step keeps a particle's approach to it gradual (sph/timestep.hpp).
-  virtual double density_ceiling() const { return std::numeric_limits<double>::infinity(); }
 };
 
 }  // namespace bsph

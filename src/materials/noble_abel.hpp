@@ -29,8 +29,6 @@ class NobleAbel final : public Eos {
     return {p, std::sqrt(gamma_ * p / (rho * free))};
   }
 
-  double density_ceiling() const override { return 1.0 / b_; }
-
   double internal_energy(double rho, double p) const override { return p * (1.0 - b_ * rho) / ((gamma_ - 1.0) * rho); }
 
   std::optional<std::string> inadmissible(double rho, double u) const override {

@@ -1,7 +1,6 @@
 #include "sim/simulation.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include <fmt/format.h>
 
@@ -186,11 +185,6 @@ std::unique_ptr<Simulation<D>> assemble(const Scene& scene, const WallGeometry* 
   sim->driver.timestep.dt_max = scene.time.dt_max;
   sim->driver.checkpoint = {.interval = scene.checkpoint.interval, .wall_minutes = scene.checkpoint.wall_minutes};
   sim->driver.timestep.rings = scene.info.axisymmetric;
-  for (const auto& m : sim->materials)
-    if (std::isfinite(m.eos->density_ceiling())) {
-      for (const auto& each : sim->materials) sim->driver.timestep.density_ceiling.push_back(each.eos->density_ceiling());
-      break;
-    }
   return sim;
 }
 

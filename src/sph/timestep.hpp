@@ -10,10 +10,7 @@
 //    fraction C_n (the h solve starts from the prediction); in an axisymmetric scene also
 //    C_n r/|v_r|, the ring's own share of its volume 2 pi r V (a ring driven at the axis
 //    would otherwise cross most of its radius in one step, and the hoop work of
-//    physics/axisymmetry.hpp take its u below zero); and, for a material whose model ends at
-//    a density (the Noble-Abel foam's liquid density 1/b), C_n (rho_max - rho)/(d rho/dt)
-//    while it is compressed, so that no step closes more than the fraction C_n of the gap
-//    (a crushed foam particle once jumped from below 1/b to beyond it in one step);
+//    physics/axisymmetry.hpp take its u below zero);
 //  - burn: dt = C t_b over explosive particles not yet burnt (physics/programmed_burn.hpp),
 //    so that every particle's burn spans at least 1/C steps (C the CFL number);
 //  - dt_max from the scene.
@@ -34,9 +31,6 @@ struct TimestepParams {
   double density_change = 0.3;   // 0 disables
   double dt_max = std::numeric_limits<double>::infinity();
   bool rings = false;            // axisymmetric: x is the radius
-  // By material id, the density its model cannot reach (Eos::density_ceiling); empty when
-  // every material's is infinite, so that other scenes pay nothing.
-  std::vector<double> density_ceiling;
 };
 
 enum class DtLimit { Cfl, Acceleration, EnergyChange, DensityChange, Burn, Maximum };
@@ -67,13 +61,6 @@ void timestep_limits(const Particles<D>& P, const Derivatives<D>& f, const Times
   // rho = m n: an exchange of mass (multimass correction) changes density too.
   if (prm.density_change > 0.0 && !f.dmdt.empty() && f.dmdt[i] != 0.0)
     offer(DtLimit::DensityChange, prm.density_change * P.m[i] / std::abs(f.dmdt[i]));
-  if (!prm.density_ceiling.empty() && prm.density_change > 0.0) {
-    const double ceiling = prm.density_ceiling[P.material.empty() ? 0 : static_cast<std::size_t>(P.material[i])];
-    // rho = m n: d rho/dt = m dn/dt + n dm/dt.
-    const double drho = P.m[i] * P.dndt[i] + (f.dmdt.empty() ? 0.0 : P.n[i] * f.dmdt[i]);
-    if (drho > 0.0 && std::isfinite(ceiling))
-      offer(DtLimit::DensityChange, prm.density_change * std::max(ceiling - P.rho[i], 0.0) / drho);
-  }
   if (prm.rings && prm.density_change > 0.0 && P.v[0][i] != 0.0)
     offer(DtLimit::DensityChange, prm.density_change * P.x[0][i] / std::abs(P.v[0][i]));
   // Before it is lit a charge holds no pressure and no sound speed: without this limit the
