@@ -148,6 +148,25 @@ TEST(ResolvedScene, EveryShippedCaseParsesAgain) {
   EXPECT_GE(resolved, 22);
 }
 
+// ParaView's SPH interpolators (Plot Over Line on particles, the SPH volume interpolator)
+// need `mass` and a smoothing length; without `mass` they give silently wrong values (77 MPa
+// where the particles hold 4.3 MPa). Every shipped case writes both.
+TEST(ShippedCases, WriteMassAndSmoothingLengthForParaViewsInterpolators) {
+  int cases = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(test::source_path("cases"))) {
+    if (e.path().extension() != ".toml" || e.path().string().ends_with(".geometry.toml")) continue;
+    const auto& fields = parse_scene_file(e.path().string(), {}).output.fields;
+    for (const char* f : {"mass", "smoothing_length"})
+      EXPECT_NE(std::find(fields.begin(), fields.end(), f), fields.end()) << e.path() << " writes no " << f;
+    ++cases;
+  }
+  EXPECT_GE(cases, 22);
+  // The check fires on a scene that leaves them out.
+  const std::string scene = test::read_text(test::source_path("cases/sod_1d.toml"));
+  const auto lean = parse_scene_text(scene, "s.toml", {"output.fields=[\"density\"]"}).output.fields;
+  EXPECT_EQ(std::find(lean.begin(), lean.end(), "mass"), lean.end());
+}
+
 // The shortest round trip keeps every double exactly, the awkward ones too, and leaves
 // strings and comments alone.
 TEST(ResolvedScene, NumbersAreTheShortestThatReadBackExactly) {
