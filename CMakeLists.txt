@@ -53,6 +53,28 @@ else()
   target_compile_definitions(blastsph_io PRIVATE BLASTSPH_GEOMETRY_TOOL="blastsph-geometry")
 endif()
 
+# cmake --install build --prefix P: both programs in P/bin, the ParaView scripts and the cases
+# in P/share/blastsph, and a package config (find_package(blastsph)) with the programs as
+# imported targets. The programs find the scripts and each other relative to themselves.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(BLASTSPH_INSTALL_PARAVIEW ${CMAKE_INSTALL_DATADIR}/blastsph/paraview)
+set(BLASTSPH_INSTALL_CASES ${CMAKE_INSTALL_DATADIR}/blastsph/cases)
+set(BLASTSPH_INSTALL_CMAKE ${CMAKE_INSTALL_LIBDIR}/cmake/blastsph)
+# ParaView's VTK lives outside the loader's default paths: keep the path the build linked.
+set_target_properties(blastsph blastsph-geometry PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
+install(TARGETS blastsph blastsph-geometry EXPORT blastsphTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY paraview/ DESTINATION ${BLASTSPH_INSTALL_PARAVIEW} FILES_MATCHING PATTERN "*.py")
+install(DIRECTORY cases/ DESTINATION ${BLASTSPH_INSTALL_CASES})
+install(EXPORT blastsphTargets NAMESPACE blastsph:: DESTINATION ${BLASTSPH_INSTALL_CMAKE})
+configure_package_config_file(cmake/blastsphConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/blastsphConfig.cmake
+                              INSTALL_DESTINATION ${BLASTSPH_INSTALL_CMAKE}
+                              PATH_VARS BLASTSPH_INSTALL_PARAVIEW BLASTSPH_INSTALL_CASES)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/blastsphConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/blastsphConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/blastsphConfigVersion.cmake
+        DESTINATION ${BLASTSPH_INSTALL_CMAKE})
+
 if(BLASTSPH_TESTS)
   enable_testing()
   add_subdirectory(tests)

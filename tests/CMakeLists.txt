@@ -46,6 +46,11 @@ foreach(t sph_tests physics_tests materials_tests boundaries_tests diagnostics_t
 endforeach()
 add_dependencies(io_tests blastsph)
 
+# cmake --install into a temporary prefix: the installed programs run from there, and a
+# CMake project finds the package.
+add_test(NAME install_into_a_prefix COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(install_into_a_prefix PROPERTIES TIMEOUT 300)
+
 # ParaView reads what the solver writes: a small 2D run, then ParaView's readers on it.
 find_program(PVPYTHON pvpython REQUIRED)
 set(readback_dir ${CMAKE_CURRENT_BINARY_DIR}/readback_run)

@@ -61,6 +61,18 @@ void print_run_report(const nlohmann::json& s, const std::vector<std::string>& l
   fmt::print("          {}, {}\n", (out / "summary.json").string(), (out / "scene.resolved.toml").string());
 }
 
+// A ParaView script: installed next to the program (P/bin/blastsph, P/share/blastsph/paraview),
+// or, in a build tree, in the source tree it was built from.
+std::string paraview_script(const std::string& name) {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto installed = self.parent_path().parent_path() / "share" / "blastsph" / "paraview" / name;
+    if (std::filesystem::is_regular_file(installed, ec)) return installed.string();
+  }
+  return std::string(BLASTSPH_PARAVIEW_DIR) + "/" + name;
+}
+
 int run_study_command(const std::string& scene_path, const std::vector<double>& resolutions,
                       const std::vector<std::string>& variant_texts, const std::vector<std::string>& overrides,
                       const std::string& out_dir, int threads, int repeats, bool overwrite, bool quiet,
@@ -74,7 +86,7 @@ int run_study_command(const std::string& scene_path, const std::vector<double>& 
   opt.overwrite = overwrite;
   opt.progress = !quiet;
   opt.command_line = command_line;
-  opt.plot_script = std::string(BLASTSPH_PARAVIEW_DIR) + "/study_plot.py";
+  opt.plot_script = paraview_script("study_plot.py");
   try {
     for (const auto& v : variant_texts) opt.variants.push_back(bsph::parse_variant(v));
     const auto name = bsph::parse_scene_file(scene_path, overrides).info.name;
