@@ -299,7 +299,7 @@ TEST(Cli, VersionAndProvenanceNameTheBuildAndTheRun) {
   const auto v = run("--version");
   EXPECT_EQ(v.code, 0);
   EXPECT_EQ(v.output.rfind("blastsph " + std::string(BLASTSPH_VERSION) + " (commit " + expected.substr(0, 12), 0), 0u)
-      << v.output << " against " << expected;
+      << v.output << " against the checkout's " << expected << " (a binary built before the last commit: rebuild)";
   test::TempDir dir("cli");
   const auto out = dir / "run";
   const auto r = run("run -q " + test::source_path("cases/sod_1d.toml") + " --out " + out.string() +
