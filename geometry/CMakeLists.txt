@@ -24,4 +24,4 @@ target_link_libraries(blastsph_geometry
   PRIVATE CGAL::CGAL VTK::IOXML VTK::IOImage VTK::CommonDataModel VTK::CommonCore)
 
 add_executable(blastsph-geometry app/main.cpp)
-target_link_libraries(blastsph-geometry PRIVATE blastsph_geometry blastsph_build_info CLI11::CLI11 fmt::fmt)
+target_link_libraries(blastsph-geometry PRIVATE blastsph_geometry blastsph_build_info CLI11::CLI11)

@@ -90,7 +90,6 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/paraview/state_template.py ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding paraview/state_template.py")
 target_include_directories(blastsph_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-
 target_link_libraries(blastsph_io
   PUBLIC blastsph_core blastsph_toml blastsph_build_info nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
   PRIVATE VTK::IOXML VTK::CommonDataModel VTK::CommonCore)

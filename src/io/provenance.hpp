@@ -1,7 +1,7 @@
 #pragma once
-// Where an output came from, written into summary.json and each snapshot: the build
-// (io/build_info.hpp), the UTC date and host it ran on, and the command line that started it.
-// Two runs of the same scene differ here and nowhere else that is not a timing.
+// Where an output came from, written into summary.json: the build (io/build_info.hpp), the UTC
+// date and host it ran on, and the command line that started it (each snapshot carries the
+// build's version line). Two runs of the same scene differ here and in their timings only.
 #include <string>
 
 #include <nlohmann/json.hpp>

@@ -40,7 +40,10 @@ std::string shortest_floats(const std::string& text) {
   std::string out;
   out.reserve(text.size());
   std::size_t i = 0;
-  const auto is_num = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-' || c == '_'; };
+  const auto is_num = [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-' ||
+           c == '_';
+  };
   while (i < text.size()) {
     const char c = text[i];
     if (c == '#') {  // a comment: to the end of the line
