@@ -1,8 +1,7 @@
 #include "io/progress_reporter.hpp"
 
-#include <string>
-
 #include <algorithm>
+#include <string>
 
 #include <fmt/format.h>
 #include <sys/ioctl.h>

@@ -10,7 +10,8 @@
 // and every state of positive density is admissible. A foam torn apart into a near void
 // then stops at p_min instead of stopping the run. The force and the work use the same p, so
 // energy is still conserved exactly; what is given up is the EOS below p_min
-// (docs/decisions.md, "Pressure cutoff"). Without one, p_min = -p_inf: the model's own limit.
+// (docs/decisions.md, "Stiffened gas: tension, and a pressure cutoff"). Without one,
+// p_min = -p_inf: the model's own limit.
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -29,8 +30,6 @@ class StiffenedGas final : public Eos {
   std::string_view kind() const override { return "stiffened_gas"; }
   double gamma() const { return gamma_; }
   double p_inf() const { return p_inf_; }
-  double p_min() const { return p_min_; }
-  bool has_cutoff() const { return p_min_ > -p_inf_; }
 
   PressureSound evaluate(double rho, double u) const override {
     const double p = std::max((gamma_ - 1.0) * rho * u - gamma_ * p_inf_, p_min_);
@@ -42,7 +41,7 @@ class StiffenedGas final : public Eos {
   std::optional<std::string> inadmissible(double rho, double u) const override {
     if (!(rho > 0.0) || !std::isfinite(rho)) return "density must be positive and finite";
     if (!std::isfinite(u)) return "specific internal energy must be finite";
-    if (!has_cutoff() && !(rho * u > p_inf_))
+    if (!(p_min_ > -p_inf_) && !(rho * u > p_inf_))  // no cutoff: the model's own range
       return fmt::format("p + p_inf = (gamma - 1)(rho u - p_inf) must be positive: rho u = {:.6g} Pa is not above "
                          "p_inf = {:.6g} Pa (the pressure would be {:.6g} Pa)",
                          rho * u, p_inf_, (gamma_ - 1.0) * rho * u - gamma_ * p_inf_);
@@ -50,7 +49,7 @@ class StiffenedGas final : public Eos {
   }
 
  private:
-  double gamma_, p_inf_, p_min_;
+  double gamma_, p_inf_, p_min_;  // p_min_ = -p_inf_: no cutoff
 };
 
 }  // namespace bsph
